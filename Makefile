@@ -1,0 +1,30 @@
+# parsph: two commands for a user, `make run` and `make test`.
+# Both install everything first (idempotent: a second call skips what is done).
+PY      := .venv/bin/python
+STAMP   := .venv/.parsph-installed
+CASE    ?= cases/dam_break_2d.yaml
+export OMPI_ALLOW_RUN_AS_ROOT := 1
+export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM := 1
+export OMPI_MCA_rmaps_base_oversubscribe := 1
+
+.PHONY: install run test test-long bench clean
+
+install: $(STAMP)
+
+$(STAMP): tools/install.sh pyproject.toml
+	bash tools/install.sh
+
+run: $(STAMP)
+	$(PY) -m parsph $(CASE)
+
+test: $(STAMP)
+	$(PY) -m pytest -q tests
+
+test-long: $(STAMP)
+	$(PY) -m pytest -q --long tests
+
+bench: $(STAMP)
+	$(PY) tools/bench.py
+
+clean:
+	rm -rf .venv runs

@@ -1,0 +1,144 @@
+"""The case-file schema: every key, its unit, default, allowed values and meaning, in one place.
+
+A case is YAML.  Each leaf key is declared here with `Key(...)`; `parsph.config.loader`
+validates a case against this tree, fills defaults, and applies ``--set a.b.c=value`` overrides.
+`docs_table()` renders this tree for the README, so the documentation cannot drift from the code.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+REQUIRED = object()  # sentinel default: the key must be given
+
+
+@dataclass(frozen=True)
+class Key:
+    """One leaf key of the case file.
+
+    kind: 'float', 'int', 'bool', 'str', 'choice', 'vector' (list of floats, length = dimension),
+          'floats' (list of floats, any length), 'list' (list of tables validated by `item`).
+    """
+    kind: str
+    default: Any = REQUIRED
+    doc: str = ""
+    unit: str = ""
+    choices: tuple = ()
+    minimum: float | None = None       # inclusive lower bound for numbers
+    exclusive_minimum: bool = False    # True: value must be > minimum
+    maximum: float | None = None
+    nullable: bool = False             # None (YAML null / ~) allowed
+    item: dict | None = None           # for kind='list': schema of one table (per 'type')
+
+
+KERNELS = ("cubic", "gaussian", "mps", "quadratic", "quartic", "quintic", "wendland_c2")
+
+# Geometry primitives: each item of `geometry:` is a table with a 'type' key.
+GEOMETRY_ITEM = {
+    "fluid_box": {
+        "min": Key("vector", doc="lower corner of the fluid block", unit="m"),
+        "max": Key("vector", doc="upper corner of the fluid block", unit="m"),
+    },
+    "tank": {
+        "min": Key("vector", doc="inner lower corner (floor and left/front walls start here)", unit="m"),
+        "max": Key("vector", doc="inner upper corner (top is open)", unit="m"),
+    },
+    "wall": {
+        "min": Key("vector", doc="lower corner of a solid block of boundary particles", unit="m"),
+        "max": Key("vector", doc="upper corner of the block", unit="m"),
+    },
+}
+
+GAUGE_ITEM = {
+    "front": {
+        "name": Key("str", doc="gauge name; output goes to OUTPUT/gauges/NAME.csv"),
+        "axis": Key("int", 0, doc="axis along which the foremost fluid particle is found", minimum=0, maximum=2),
+    },
+    "water_level": {
+        "name": Key("str", doc="gauge name"),
+        "position": Key("floats", doc="horizontal coordinate(s) of the gauge (x in 2D, x,z in 3D)", unit="m"),
+    },
+    "pressure": {
+        "name": Key("str", doc="gauge name"),
+        "position": Key("vector", doc="point where pressure is interpolated (Shepard, fluid only)", unit="m"),
+    },
+}
+
+SCHEMA: dict = {
+    "name": Key("str", None, nullable=True, doc="case name; default: the file name without .yaml"),
+    "dimension": Key("choice", 2, choices=(2, 3), doc="2 or 3: one code path for both"),
+    "particles": {
+        "dp": Key("float", doc="lattice spacing of all particles", unit="m", minimum=0.0, exclusive_minimum=True),
+        "hdx": Key("float", 1.3, doc="smoothing length h = hdx * dp", minimum=0.0, exclusive_minimum=True),
+        "rho0": Key("float", 1000.0, doc="reference (surface) density rho_s of eq. 85", unit="kg/m^3",
+                    minimum=0.0, exclusive_minimum=True),
+    },
+    "physics": {
+        "kernel": Key("choice", "wendland_c2", choices=KERNELS,
+                      doc="smoothing kernel (eqs. 32, 42-46, Wendland C2)"),
+        "gravity": Key("vector", None, nullable=True, unit="m/s^2",
+                       doc="gravity vector; default (0, -9.81) in 2D, (0, 0, -9.81) in 3D"),
+        "continuity": Key("choice", "eq75", choices=("eq75", "eq73"),
+                          doc="density rate: eq75 (difference form) or eq73 (= eq. 72)"),
+        "momentum": Key("choice", "eq84", choices=("eq79", "eq83", "eq84"),
+                        doc="pressure-gradient form of the momentum equation"),
+        "eos": {
+            "gamma": Key("float", 7.0, doc="polytropic exponent of the Tait EOS (eq. 85); 1 allowed",
+                         minimum=1.0),
+            "c0_coefficient": Key("float", 10.0, doc="c0 = coefficient * sqrt(g * depth), as DualSPHysics' coefsound",
+                                  minimum=0.0, exclusive_minimum=True),
+            "depth": Key("float", None, nullable=True, unit="m", minimum=0.0, exclusive_minimum=True,
+                         doc="depth H in c0 and in eq. 89; default: height of the fluid"),
+            "c0": Key("float", None, nullable=True, unit="m/s", minimum=0.0, exclusive_minimum=True,
+                      doc="sound speed at rho0; overrides c0_coefficient when given"),
+        },
+        "viscosity": {
+            "type": Key("choice", "artificial", choices=("artificial", "none"),
+                        doc="Monaghan artificial viscosity (eqs. 115-121), or none (compiled out)"),
+            "alpha": Key("float", 0.1, doc="linear coefficient alpha of eq. 115", minimum=0.0),
+            "beta": Key("float", 0.0, doc="quadratic coefficient beta of eq. 115", minimum=0.0),
+            "eta": Key("float", 0.1, doc="phi^2 of eq. 116 as (eta*h)^2", minimum=0.0, exclusive_minimum=True),
+        },
+        "reinit": {
+            "method": Key("choice", "shepard", choices=("none", "shepard", "mls"),
+                          doc="density re-initialisation: Shepard (eq. 57 form of eq. 76) or MLS"),
+            "every": Key("int", 40, doc="steps between re-initialisations", minimum=1),
+        },
+        "boundary": {
+            "layout": Key("choice", "lattice", choices=("lattice", "staggered"),
+                          doc="lattice: `layers` rows on the dp lattice; staggered: Dalrymple & Knio's "
+                              "double staggered layer"),
+            "layers": Key("int", 3, doc="rows of boundary particles for the lattice layout", minimum=1),
+        },
+    },
+    "neighbours": {
+        "skin": Key("float", 0.1, minimum=0.0,
+                    doc="cell side = support * (1 + skin); particles are re-sorted into cells only "
+                        "when one has moved more than half the skin since the last sort"),
+    },
+    "time": {
+        "end": Key("float", doc="simulated end time", unit="s", minimum=0.0, exclusive_minimum=True),
+        "integrator": Key("choice", "verlet", choices=("predictor_corrector", "verlet"),
+                          doc="Monaghan's predictor-corrector (eqs. 90-91) or velocity Verlet (eqs. 100-102)"),
+        "cfl": Key("float", 0.2, doc="Courant number of the time-step conditions", minimum=0.0,
+                   exclusive_minimum=True, maximum=1.0),
+        "dt": Key("float", None, nullable=True, unit="s", minimum=0.0, exclusive_minimum=True,
+                  doc="fixed time step; default: variable from the CFL conditions"),
+        "max_steps": Key("int", None, nullable=True, minimum=1, doc="stop after this many steps"),
+    },
+    "domain": {
+        "min": Key("vector", None, nullable=True, unit="m",
+                   doc="lower corner of the domain; default: bounding box of all particles minus 4h"),
+        "max": Key("vector", None, nullable=True, unit="m",
+                   doc="upper corner; default: bounding box plus 4h (plus the fluid height above)"),
+    },
+    "output": {
+        "interval": Key("float", None, nullable=True, unit="s", minimum=0.0, exclusive_minimum=True,
+                        doc="simulated time between snapshots; default: time.end / 20"),
+        "directory": Key("str", None, nullable=True, doc="run folder; default runs/NAME (--output overrides)"),
+        "gauge_interval": Key("float", None, nullable=True, unit="s", minimum=0.0, exclusive_minimum=True,
+                              doc="simulated time between gauge samples; default: every step"),
+    },
+    "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall, ...}", item=GEOMETRY_ITEM),
+    "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure, name: ...}", item=GAUGE_ITEM),
+}

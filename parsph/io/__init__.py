@@ -1,0 +1,1 @@
+"""All file input and output of parsph: snapshots, gauge tables, run summaries."""

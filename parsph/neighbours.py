@@ -1,0 +1,100 @@
+"""Cell-grid neighbour search (reference sec. 3.5.1, after Monaghan & Gingold 1983).
+
+Particles are binned in square (cubic) cells whose side is the kernel support plus a skin, then
+sorted by cell with a counting sort, so that each cell's particles are one contiguous row range
+``cell_start[c] : cell_start[c + 1]``.  The grid spans the bounding box of whatever particles it
+is given (owned plus ghosts, later), so it knows nothing of a global domain.  The sort stays
+valid while no particle has moved more than half the skin: every pair closer than the support
+is then still in the same or adjacent cells (Verlet's skin idea applied to cells).  No neighbour lists
+are stored: the force pass walks the cells directly (a half stencil, each pair once).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba as nb
+import numpy as np
+
+
+@dataclass
+class CellGrid:
+    """Cells of side ``size`` from ``origin``; ``shape`` cells per axis (3 entries, 1 in unused axes)."""
+    origin: np.ndarray
+    size: float
+    shape: np.ndarray
+    cell_start: np.ndarray   # (ncells + 1,) row ranges of the sorted particles
+
+
+@nb.njit(cache=True)
+def _bounds(x):
+    n, dim = x.shape
+    lo = np.full(dim, np.inf)
+    hi = np.full(dim, -np.inf)
+    for i in range(n):
+        for d in range(dim):
+            lo[d] = min(lo[d], x[i, d])
+            hi[d] = max(hi[d], x[i, d])
+    return lo, hi
+
+
+@nb.njit(inline="always")
+def cell_of(x, i, origin, inv_size, shape):
+    """Integer cell coordinates of row ``i`` (clamped to the grid; unused axes are 0)."""
+    dim = x.shape[1]
+    c0 = min(max(int((x[i, 0] - origin[0]) * inv_size), 0), shape[0] - 1)
+    c1 = 0
+    c2 = 0
+    if dim > 1:
+        c1 = min(max(int((x[i, 1] - origin[1]) * inv_size), 0), shape[1] - 1)
+    if dim > 2:
+        c2 = min(max(int((x[i, 2] - origin[2]) * inv_size), 0), shape[2] - 1)
+    return c0, c1, c2
+
+
+@nb.njit(cache=True, error_model="numpy")
+def _counting_sort(x, origin, size, shape):
+    """Row order that sorts particles by linear cell index (stable), and the cell start table."""
+    n = x.shape[0]
+    ncell = shape[0] * shape[1] * shape[2]
+    key = np.empty(n, dtype=np.int64)
+    start = np.zeros(ncell + 1, dtype=np.int64)
+    inv = 1.0 / size
+    for i in range(n):
+        c0, c1, c2 = cell_of(x, i, origin, inv, shape)
+        key[i] = c0 + shape[0] * (c1 + shape[1] * c2)
+        start[key[i] + 1] += 1
+    for c in range(ncell):
+        start[c + 1] += start[c]
+    fill = start[:ncell].copy()
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        order[fill[key[i]]] = i
+        fill[key[i]] += 1
+    return order, start
+
+
+@nb.njit(cache=True)
+def max_displacement(x, x_ref):
+    """Largest |x_i - x_ref_i| (decides when the cell sort is stale)."""
+    worst = 0.0
+    for i in range(x.shape[0]):
+        s = 0.0
+        for d in range(x.shape[1]):
+            s += (x[i, d] - x_ref[i, d]) ** 2
+        worst = max(worst, s)
+    return np.sqrt(worst)
+
+
+def build_grid(x: np.ndarray, size: float) -> tuple[np.ndarray, CellGrid]:
+    """Sort order and cell grid for positions ``x``; apply the order before using the grid."""
+    dim = x.shape[1]
+    if len(x) == 0:
+        lo = hi = np.zeros(dim)
+    else:
+        lo, hi = _bounds(x)
+    shape = np.ones(3, dtype=np.int64)
+    shape[:dim] = np.floor((hi - lo) / size).astype(np.int64) + 1
+    origin = np.zeros(3)
+    origin[:dim] = lo
+    order, start = _counting_sort(x, origin, size, shape)
+    return order, CellGrid(origin, size, shape, start)

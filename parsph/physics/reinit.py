@@ -1,0 +1,127 @@
+"""Density re-initialisation every N steps (reference eq. 76 and sec. 2.5; Colagrossi & Landrini 2003).
+
+``shepard``: rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij — Randles & Libersky's eq. 76 at
+s = x_i, which is the Shepard interpolant of eq. 57 applied to rho with dv_j = m_j/rho_j.
+``mls``: first-order moving least squares (sec. 2.5 with the linear basis p = [1, x - x_i]):
+rho_i = sum_j m_j W^MLS_ij, W^MLS_ij = (b0 + b . (x_i - x_j)) W_ij, with b = A^-1 e_1 and
+A = sum_j W_ij (m_j/rho_j) p p^T; it reproduces a linear density field exactly.  Where A is
+singular (a particle with too few neighbours) the Shepard value is used.
+
+Sums run over fluid neighbours (the self term included) and update fluid particles only.  Each
+particle gathers over the full stencil, so the result for a particle depends only on the
+particles within its support: the same with owned plus ghost particles as in a serial run.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numba as nb
+import numpy as np
+
+from ..kernels import get_kernel
+from ..neighbours import cell_of
+from ..particles import FLUID
+
+
+@nb.njit(inline="always")
+def _solve_first_row(a, nb_):
+    """First column of A^-1 (i.e. A^-1 e_1) by Gaussian elimination with partial pivoting.
+
+    Returns (ok, b) with ok False when A is numerically singular.
+    """
+    rhs = np.zeros(nb_)
+    rhs[0] = 1.0
+    scale = 0.0
+    for r in range(nb_):
+        for c in range(nb_):
+            scale = max(scale, abs(a[r, c]))
+    for col in range(nb_):
+        piv = col
+        for r in range(col + 1, nb_):
+            if abs(a[r, col]) > abs(a[piv, col]):
+                piv = r
+        if abs(a[piv, col]) <= 1e-12 * scale:
+            return False, rhs
+        if piv != col:
+            for c in range(nb_):
+                a[col, c], a[piv, c] = a[piv, c], a[col, c]
+            rhs[col], rhs[piv] = rhs[piv], rhs[col]
+        for r in range(col + 1, nb_):
+            f = a[r, col] / a[col, col]
+            for c in range(col, nb_):
+                a[r, c] -= f * a[col, c]
+            rhs[r] -= f * rhs[col]
+    for r in range(nb_ - 1, -1, -1):
+        s = rhs[r]
+        for c in range(r + 1, nb_):
+            s -= a[r, c] * rhs[c]
+        rhs[r] = s / a[r, r]
+    return True, rhs
+
+
+@lru_cache(maxsize=None)
+def build_reinit(dim: int, kernel_name: str, h: float, method: str):
+    """Compile the re-initialisation for one kernel; ``reinit(x, rho, m, kind, origin, shape,
+    cell_start, cell_size, n_update)`` (cells at least the support wide) returns the new densities of rows [0, n_update) (others unchanged)."""
+    kernel = get_kernel(kernel_name)
+    shape_fn = kernel.shape
+    w_scale = kernel.sigma(dim) / h ** dim
+    support2 = (kernel.support * h) ** 2
+    inv_h = 1.0 / h
+    mls = method == "mls"
+    nbasis = dim + 1
+
+    @nb.njit(error_model="numpy")
+    def reinit(x, rho, m, kind, origin, shape, cell_start, cell_size, n_update):
+        out = rho.copy()
+        inv_size = 1.0 / cell_size
+        amat = np.zeros((nbasis, nbasis))
+        p = np.zeros(nbasis)
+        for i in range(n_update):
+            if kind[i] != FLUID:
+                continue
+            c0, c1, c2 = cell_of(x, i, origin, inv_size, shape)
+            num = 0.0
+            den = 0.0
+            amat[:] = 0.0
+            for pass_no in range(2 if mls else 1):
+                if pass_no == 1:
+                    ok, b = _solve_first_row(amat, nbasis)
+                    if not ok:
+                        break
+                    num = 0.0
+                for oz in range(max(c2 - 1, 0), min(c2 + 2, shape[2])):
+                    for oy in range(max(c1 - 1, 0), min(c1 + 2, shape[1])):
+                        for ox in range(max(c0 - 1, 0), min(c0 + 2, shape[0])):
+                            o = ox + shape[0] * (oy + shape[1] * oz)
+                            for j in range(cell_start[o], cell_start[o + 1]):
+                                if kind[j] != FLUID:
+                                    continue
+                                r2 = 0.0
+                                for d in range(dim):
+                                    p[d + 1] = x[i, d] - x[j, d]
+                                    r2 += p[d + 1] * p[d + 1]
+                                if r2 >= support2:
+                                    continue
+                                w = w_scale * shape_fn(np.sqrt(r2) * inv_h)
+                                if pass_no == 0:
+                                    num += m[j] * w
+                                    den += m[j] / rho[j] * w
+                                    if mls:
+                                        p[0] = 1.0
+                                        vol_w = m[j] / rho[j] * w
+                                        for r in range(nbasis):
+                                            for c in range(nbasis):
+                                                amat[r, c] += vol_w * p[r] * p[c]
+                                else:
+                                    corr = b[0]
+                                    for d in range(dim):
+                                        corr += b[d + 1] * p[d + 1]
+                                    num += m[j] * w * corr
+                if pass_no == 1:
+                    den = 1.0
+            if den > 0.0:
+                out[i] = num / den
+        return out
+
+    return reinit

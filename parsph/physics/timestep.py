@@ -1,0 +1,38 @@
+"""Variable time step from the force, acoustic-viscous and viscous conditions.
+
+Monaghan & Kos (1999, J. Waterway Port Coastal Ocean Eng. 125:145), as used by SPHysics and
+DualSPHysics, with the viscous diffusion limit added (Morris et al. 1997):
+
+    dt_f  = min_i sqrt(h / |a_i|)                      force condition (fluid particles)
+    dt_cv = min_i h / (c_i + max_j |phi_ij|)           Courant condition with eq. 116's phi
+    dt_nu = 0.125 h^2 / nu_art,  nu_art = alpha h c_max / (2 (d + 2))   (Monaghan 2005)
+    dt    = CFL * min(dt_f, dt_cv, dt_nu)
+
+With artificial viscosity compiled out, max_j |phi_ij| is replaced by the particle speed |v_i|
+and dt_nu is infinite.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..particles import FLUID
+
+
+def time_step(ps, h: float, cfl: float, dim: int, visc_alpha: float | None) -> float:
+    """dt from the last force evaluation stored in ``ps`` (a, cs, phimax); see module docstring."""
+    fluid = ps.kind == FLUID
+    if not fluid.any():
+        return math.inf
+    a_max = math.sqrt(float(np.max(np.einsum("ij,ij->i", ps.a[fluid], ps.a[fluid]))))
+    dt_f = math.sqrt(h / a_max) if a_max > 0 else math.inf
+    if visc_alpha is None:
+        speed = np.sqrt(np.einsum("ij,ij->i", ps.v, ps.v))
+        dt_cv = h / float(np.max(ps.cs + speed))
+        dt_nu = math.inf
+    else:
+        dt_cv = h / float(np.max(ps.cs + ps.phimax))
+        nu_art = visc_alpha * h * float(np.max(ps.cs)) / (2.0 * (dim + 2))
+        dt_nu = 0.125 * h * h / nu_art if nu_art > 0 else math.inf
+    return cfl * min(dt_f, dt_cv, dt_nu)

@@ -1,0 +1,141 @@
+"""From a validated case to particles and the constants of the physics (no stepping, no I/O)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import geometry
+from .config import CaseError
+from .kernels import get_kernel
+from .particles import BOUNDARY, FLUID, ParticleSet
+from .physics.eos import hydrostatic_density, sound_speed_at_rest, tait_b
+
+
+@dataclass(frozen=True)
+class Constants:
+    """Numbers every pass needs, derived once from the case."""
+    dim: int
+    dp: float
+    h: float
+    support: float          # kernel support radius (m)
+    rho0: float
+    gamma: float
+    c0: float
+    b: float                # Tait B = c0^2 rho0 / gamma
+    gravity: tuple
+    depth: float
+    domain_min: tuple
+    domain_max: tuple
+
+
+def gravity_vector(case) -> np.ndarray:
+    if case.physics.gravity is not None:
+        return np.asarray(case.physics.gravity, float)
+    g = np.zeros(case.dimension)
+    g[-1] = -9.81
+    return g
+
+
+def fluid_boxes(case) -> list[dict]:
+    return [item for item in case.geometry if item["type"] == "fluid_box"]
+
+
+def fluid_depth(case) -> float:
+    """Depth H: from the lowest fluid bottom to the highest fluid top (vertical = last axis)."""
+    boxes = fluid_boxes(case)
+    return max(b["max"][-1] for b in boxes) - min(b["min"][-1] for b in boxes)
+
+
+def constants(case, x: np.ndarray | None = None) -> Constants:
+    dim = case.dimension
+    dp = case.particles.dp
+    h = case.particles.hdx * dp
+    eos = case.physics.eos
+    g = gravity_vector(case)
+    g_abs = float(np.linalg.norm(g))
+    depth = eos.depth if eos.depth is not None else fluid_depth(case)
+    if eos.c0 is not None:
+        c0 = eos.c0
+    elif g_abs > 0:
+        c0 = sound_speed_at_rest(eos.c0_coefficient, g_abs, depth)
+    else:
+        raise CaseError("physics.eos.c0 must be given when gravity is zero (c0 = coefficient * sqrt(g H))")
+    support = get_kernel(case.physics.kernel).support * h
+    lo, hi = _domain(case, x, h, depth)
+    return Constants(dim, dp, h, support, case.particles.rho0, eos.gamma, c0,
+                     tait_b(c0, case.particles.rho0, eos.gamma), tuple(g), depth, lo, hi)
+
+
+def _domain(case, x, h, depth):
+    """The case's domain, or the particles' bounding box grown by 4h (and by the depth upwards)."""
+    if case.domain.min is not None and case.domain.max is not None:
+        return tuple(case.domain.min), tuple(case.domain.max)
+    if x is None:
+        x, _ = geometry.build(case.geometry, case.particles.dp, case.physics.boundary.layout,
+                              case.physics.boundary.layers)
+    lo, hi = x.min(axis=0) - 4 * h, x.max(axis=0) + 4 * h
+    hi[-1] += depth
+    lo = case.domain.min if case.domain.min is not None else lo
+    hi = case.domain.max if case.domain.max is not None else hi
+    return tuple(float(v) for v in lo), tuple(float(v) for v in hi)
+
+
+def initial_density(case, x, kind, c: Constants) -> np.ndarray:
+    """Hydrostatic density (eq. 89) below each fluid box's top; rho0 elsewhere.
+
+    A boundary particle takes the density of the water column above it (fluid boxes whose
+    horizontal extent, widened by the kernel support, covers it), so walls start in balance.
+    """
+    g = float(np.linalg.norm(c.gravity))
+    rho = np.full(len(x), c.rho0)
+    if g == 0:
+        return rho
+    for box in fluid_boxes(case):
+        lo, hi = np.asarray(box["min"]), np.asarray(box["max"])
+        pad = np.where(kind == BOUNDARY, c.support, 0.5 * c.dp)[:, None]
+        under = np.all((x[:, :-1] >= lo[:-1] - pad) & (x[:, :-1] <= hi[:-1] + pad), axis=1)
+        under &= x[:, -1] <= hi[-1]
+        dens = hydrostatic_density(x[:, -1] - hi[-1], c.rho0, c.c0, c.gamma, g)
+        rho = np.where(under, np.maximum(rho, dens), rho)
+    return rho
+
+
+def build_particles(case) -> tuple[ParticleSet, Constants]:
+    dp = case.particles.dp
+    bnd = case.physics.boundary
+    x, kind = geometry.build(case.geometry, dp, bnd.layout, bnd.layers)
+    if not np.any(kind == FLUID):
+        raise CaseError("the geometry makes no fluid particles (a fluid_box smaller than dp?)")
+    c = constants(case, x)
+    rho = initial_density(case, x, kind, c)
+    mass = np.full(len(x), c.rho0 * dp ** c.dim)     # uniform mass rho0 dp^d, as DualSPHysics
+    ps = ParticleSet(x, np.zeros_like(x), rho, mass, kind, np.arange(len(x)))
+    ps.add("phimax", np.zeros(len(x)))
+    return ps, c
+
+
+def estimate(case) -> dict:
+    """What a run would do, without running it (for `parsph check`)."""
+    ps, c = build_particles(case)
+    g = float(np.linalg.norm(c.gravity))
+    dt = case.time.dt or case.time.cfl * min(c.h / c0_max(c), math.sqrt(c.h / g) if g else math.inf)
+    steps = int(math.ceil(case.time.end / dt))
+    if case.time.max_steps:
+        steps = min(steps, case.time.max_steps)
+    return {"n_fluid": ps.count(FLUID), "n_boundary": ps.count(BOUNDARY), "h": c.h,
+            "support": c.support, "c0": c.c0, "B": c.b, "depth": c.depth, "dt_estimate": dt,
+            "steps_estimate": steps, "domain_min": c.domain_min, "domain_max": c.domain_max,
+            "memory_estimate_bytes": ps.n * bytes_per_particle(c.dim)}
+
+
+def c0_max(c: Constants) -> float:
+    """Sound speed a little above c0, as the density rises (an estimate for dt)."""
+    return c.c0 * 1.1
+
+
+def bytes_per_particle(dim: int) -> int:
+    """Float64 words per particle: x, v, a, integrator history x_n, v_n (5 dim), rho, m, p, cs,
+    drhodt, phimax, rho_n (7), plus kind (1 byte), id (8) and the sort's key and order (16)."""
+    return 8 * (5 * dim + 7) + 1 + 8 + 16
