@@ -8,16 +8,17 @@ particles:
   hdx: 1.3
   rho0: 1000.0
 physics:
-  kernel: wendland_c2
+  kernel: cubic
   momentum: eq84
   continuity: eq75
-  eos: {gamma: 7.0, c0_coefficient: 10.0}
+  # c0 = 20 sqrt(g 2a): ten times the largest expected speed 2 sqrt(g 2a) (reference sec. 3.4).
+  eos: {gamma: 7.0, c0_coefficient: 20.0}
   viscosity: {type: artificial, alpha: 0.1}
-  reinit: {method: shepard, every: 40}
+  reinit: {method: mls, every: 40}
   boundary: {layout: lattice, layers: 3}
 time:
   end: 0.3238246
-  integrator: verlet
+  integrator: predictor_corrector
   cfl: 0.2
 output:
   interval: 0.0161912     # 20 snapshots

@@ -9,7 +9,7 @@ physics:
   viscosity: {type: artificial, alpha: 0.1}
 time:
   end: 4.5                # 20 sqrt(H/g)
-  integrator: verlet
+  integrator: predictor_corrector
 output:
   interval: 0.45
 geometry:

@@ -30,30 +30,60 @@ def _outside_inner(points, lo, hi, depth, tol):
     return below_floor | side
 
 
+def _axis_points(lo, hi, dp, offset):
+    """Coordinates lo + (k + offset) dp within [lo, hi] (whole cells)."""
+    n = int(np.rint((hi - lo) / dp))
+    return lo + (np.arange(n + (1 if offset == 0.0 else 0)) + offset) * dp
+
+
+def _face_rows(lo, hi, dp, normal, side):
+    """The two staggered rows behind one face of the inner box (normal axis, side -1 or +1)."""
+    dim, up = len(lo), len(lo) - 1
+    rows = []
+    for depth, offset in ((0.5, 0.5), (1.5, 0.0)):
+        axes = []
+        for d in range(dim):
+            if d == normal:
+                axes.append(np.array([lo[d] - depth * dp if side < 0 else hi[d] + depth * dp]))
+            elif d == up:                          # side walls: from the floor surface up
+                pts = _axis_points(lo[d], hi[d], dp, offset)
+                axes.append(pts[pts > lo[d] + 1e-9 * dp])
+            else:                                  # floor and earlier walls cover the corners
+                pad = 2 * dp if (normal == up or d > normal) else 0.0
+                axes.append(_axis_points(lo[d] - pad, hi[d] + pad, dp, offset))
+        grids = np.meshgrid(*axes, indexing="ij")
+        rows.append(np.stack([g.ravel() for g in grids], axis=1))
+    return np.concatenate(rows)
+
+
+def _unique_points(points, dp):
+    """Drop points that coincide (within dp/4) with an earlier one (faces meet at corners)."""
+    keys = np.rint(points / (0.25 * dp)).astype(np.int64)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    return points[np.sort(first)]
+
+
 def tank(lo, hi, dp: float, layout: str = "lattice", layers: int = 3) -> np.ndarray:
     """Boundary particles of an open-top tank whose inner (wetted) box is [lo, hi].
 
     ``lattice``: ``layers`` rows on the dp lattice behind every wall and under the floor.
-    ``staggered``: Dalrymple & Knio's (2001) double staggered layer (reference sec. 3.8): one row
-    at dp/2 behind the wall surface and a second at dp, shifted by dp/2 along the wall, so a fluid
-    particle sliding along the wall never sees a gap.
+    ``staggered``: Dalrymple & Knio's (2001) double staggered layer (reference sec. 3.8): a row
+    dp/2 behind the wall surface and a second dp further out, shifted by dp/2 along the wall,
+    so a fluid particle sliding along the wall always has a wall particle close below it.
+    Both layouts have the fluid's number density (one particle per dp^dim).
     """
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    hi = lo + np.rint((hi - lo) / dp) * dp      # whole cells, as `lattice` rounds fluid boxes
     up = len(lo) - 1
-    tol = 1e-9 * dp
     if layout == "staggered":
-        rows = [(1, 0.5, 0.5 * dp), (1, 0.0, dp)]       # (thickness in dp, lattice offset, depth)
-    else:
-        rows = [(layers, 0.5, 0.5 * dp)]
-    parts = []
-    for thickness, offset, depth in rows:
-        pad = thickness * dp
-        outer_lo = lo - pad
-        outer_hi = hi + pad
-        outer_hi[up] = hi[up]
-        pts = lattice(outer_lo, outer_hi, dp, offset)
-        parts.append(pts[_outside_inner(pts, lo, hi, depth, tol)])
-    return np.concatenate(parts)
+        faces = [(up, -1)] + [(d, side) for d in range(up) for side in (-1, 1)]
+        return _unique_points(np.concatenate([_face_rows(lo, hi, dp, n, s) for n, s in faces]), dp)
+    pad = layers * dp
+    outer_lo = lo - pad
+    outer_hi = hi + pad
+    outer_hi[up] = hi[up]
+    pts = lattice(outer_lo, outer_hi, dp)
+    return pts[_outside_inner(pts, lo, hi, 0.5 * dp, 1e-9 * dp)]
 
 
 def build(geometry: list[dict], dp: float, layout: str, layers: int):
@@ -79,9 +109,11 @@ def build(geometry: list[dict], dp: float, layout: str, layers: int):
 
 def _remove_fluid_inside_walls(x, kind, geometry, dp):
     keep = np.ones(len(x), dtype=bool)
+    tol = 1e-9 * dp     # a fluid row exactly dp from the wall's first row stays
     for item in geometry:
         if item["type"] == "wall":
-            lo, hi = np.asarray(item["min"]) - 0.5 * dp, np.asarray(item["max"]) + 0.5 * dp
+            lo = np.asarray(item["min"]) - 0.5 * dp + tol
+            hi = np.asarray(item["max"]) + 0.5 * dp - tol
             inside = np.all((x > lo) & (x < hi), axis=1)
             keep &= ~(inside & (kind == FLUID))
     return x[keep], kind[keep]

@@ -1,6 +1,8 @@
-"""Time integrators (reference sec. 3.5).  Each takes one force evaluation per step.
+"""Time integrators (reference sec. 3.5).
 
-``evaluate(ps)`` computes ``a`` and ``drhodt`` at the particles' current state and may re-order
+``evaluate(ps, what)`` computes ``a`` and ``drhodt`` ("all", one fused pass), ``drhodt`` only
+("density") or ``a`` only ("forces") at the particles' current state; each integrator lists the
+passes it uses in ``passes``.  ``evaluate`` may re-order
 the rows of ``ps`` (cell sort), so the integrators keep their history as fields of ``ps`` and
 never hold row indices across it.  Only fluid particles move; boundary particles keep their
 position and velocity while their density evolves (the reference's first kind of boundary,
@@ -50,12 +52,15 @@ class Verlet:
     """Velocity Verlet in its half-step form, eqs. 100-102 (kick, drift, kick).
 
     v_{n+1/2} = v_n + a_n dt/2 (eq. 100);  x_{n+1} = x_n + v_{n+1/2} dt (eq. 101);
-    v_{n+1} = v_{n+1/2} + a_{n+1} dt/2 (eq. 102); density is kicked like the velocity.
-    a_{n+1} is evaluated at (x_{n+1}, v_{n+1/2}, rho_{n+1/2}) and reused as a_n of the next step;
-    second order for forces that do not depend on velocity.
+    v_{n+1} = v_{n+1/2} + a_{n+1} dt/2 (eq. 102).
+    The density is a position-like variable advanced with its midpoint rate:
+    rho_{n+1} = rho_n + dt D(x_{n+1/2}, v_{n+1/2}), so the pressure of a_{n+1} belongs to the
+    same time as x_{n+1}.  That takes two passes per step (continuity at the half drift, then
+    momentum at x_{n+1}).  With one fused pass the pressure lags the positions by half a step,
+    which was measured to be unstable at the free surface of the hydrostatic tank.
     """
     name = "verlet"
-    evaluations_per_step = 1
+    passes = ("density", "forces")
 
     def __init__(self, rho0: float):
         self.rho0 = rho0
@@ -64,14 +69,13 @@ class Verlet:
         pass
 
     def step(self, ps, dt: float, evaluate) -> None:
-        self._kick(ps, 0.5 * dt)
-        _advance(ps.x, ps.v, dt, ps.kind, True)
-        evaluate(ps)
-        self._kick(ps, 0.5 * dt)
-
-    def _kick(self, ps, half):
-        _advance(ps.v, ps.a, half, ps.kind, True)
-        _advance_density(ps.rho, ps.drhodt, half, ps.kind, self.rho0)
+        _advance(ps.v, ps.a, 0.5 * dt, ps.kind, True)
+        _advance(ps.x, ps.v, 0.5 * dt, ps.kind, True)
+        evaluate(ps, "density")
+        _advance_density(ps.rho, ps.drhodt, dt, ps.kind, self.rho0)
+        _advance(ps.x, ps.v, 0.5 * dt, ps.kind, True)
+        evaluate(ps, "forces")
+        _advance(ps.v, ps.a, 0.5 * dt, ps.kind, True)
 
 
 class PredictorCorrector:
@@ -83,7 +87,7 @@ class PredictorCorrector:
     (v_n + v_{n+1})/2, rho likewise.  Second order overall.
     """
     name = "predictor_corrector"
-    evaluations_per_step = 1
+    passes = ("all",)
 
     def __init__(self, rho0: float):
         self.rho0 = rho0
@@ -99,7 +103,7 @@ class PredictorCorrector:
         _advance(ps.x, ps.v, 0.5 * dt, ps.kind, True)
         _advance(ps.v, ps.a, 0.5 * dt, ps.kind, True)
         _advance_density(ps.rho, ps.drhodt, 0.5 * dt, ps.kind, self.rho0)
-        evaluate(ps)
+        evaluate(ps, "all")
         _correct(ps.x, ps.v, ps.rho, ps.x_n, ps.v_n, ps.rho_n, ps.a, ps.drhodt, dt, ps.kind,
                  self.rho0)
 

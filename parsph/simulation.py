@@ -40,13 +40,15 @@ class Simulation:
         self.kernel = get_kernel(phys.kernel)
         visc = phys.viscosity
         self.visc_alpha = visc.alpha if visc.type == "artificial" else None
-        self.force_pass = build_force_pass(
-            c.dim, phys.kernel, c.h, phys.momentum, phys.continuity,
-            (visc.alpha, visc.beta, visc.eta) if visc.type == "artificial" else None)
+        self.integrator = INTEGRATORS[case.time.integrator](c.rho0)
+        visc_args = (visc.alpha, visc.beta, visc.eta) if visc.type == "artificial" else None
+        split = {"all": (phys.momentum, phys.continuity), "density": (None, phys.continuity),
+                 "forces": (phys.momentum, None)}
+        self.passes = {what: build_force_pass(c.dim, phys.kernel, c.h, *split[what], visc_args)
+                       for what in self.integrator.passes}
         self.reinit = build_reinit(c.dim, phys.kernel, c.h, phys.reinit.method) \
             if phys.reinit.method != "none" else None
         self.tait = build_tait(c.rho0, c.b, c.gamma)
-        self.integrator = INTEGRATORS[case.time.integrator](c.rho0)
         self.integrator.prepare(self.ps)
         self.gravity = np.asarray(c.gravity)
         self.output = Path(output or case.output.directory or Path("runs") / case.name)
@@ -60,9 +62,10 @@ class Simulation:
         self.half_skin = 0.5 * skin
         self.ps.add("x_sorted", self.ps.x.copy())
         self.sorts = 0
+        self.last_snapshot_step = -1
         self.timers = {"neighbours": 0.0, "forces": 0.0, "integration": 0.0, "io": 0.0}
         self.min_dt = 1e-6 * c.h / c.c0     # dt below this is a collapse
-        self.evaluations = 0
+        self.pass_count = dict.fromkeys(self.passes, 0)
 
     # --- one force evaluation ------------------------------------------------------------------
     def sort(self) -> None:
@@ -73,19 +76,19 @@ class Simulation:
         ps.x_sorted[:] = ps.x
         self.sorts += 1
 
-    def evaluate(self, ps) -> None:
+    def evaluate(self, ps, what: str = "all") -> None:
         t0 = time.perf_counter()
         if self.grid is None or max_displacement(ps.x, ps.x_sorted) > self.half_skin:
             self.sort()
         t1 = time.perf_counter()
         self.tait(ps.rho, ps.p, ps.cs)
         g = self.grid
-        self.force_pass(ps.x, ps.v, ps.rho, ps.m, ps.p, ps.cs, ps.kind, g.origin, g.shape,
+        self.passes[what](ps.x, ps.v, ps.rho, ps.m, ps.p, ps.cs, ps.kind, g.origin, g.shape,
                         g.cell_start, self.gravity, ps.a, ps.drhodt, ps.phimax)
         t2 = time.perf_counter()
         self.timers["neighbours"] += t1 - t0
         self.timers["forces"] += t2 - t1
-        self.evaluations += 1
+        self.pass_count[what] += 1
 
     def reinitialise_density(self) -> None:
         """Shepard or MLS density (eq. 76) over the current positions."""
@@ -100,12 +103,13 @@ class Simulation:
     def compile(self) -> float:
         """Compile the numba passes on the real arrays (one evaluation); returns seconds."""
         t0 = time.perf_counter()
-        self.evaluate(self.ps)
+        for what in self.passes:
+            self.evaluate(self.ps, what)
         if self.reinit is not None:
             rho = self.ps.rho.copy()
             self.reinitialise_density()
             self.ps.rho[:] = rho
-        self.evaluations = 0
+        self.pass_count = dict.fromkeys(self.passes, 0)
         self.sorts = 0
         for k in self.timers:
             self.timers[k] = 0.0
@@ -160,10 +164,12 @@ class Simulation:
                 out[g["name"]] = gauge_fns.pressure(ps, g["position"], self.kernel, c.h)
         return out
 
-    def snapshot_attrs(self) -> dict:
+    def write_snapshot(self, path: Path) -> None:
         c = self.const
-        return {"time": self.t, "step": self.step_no, "dp": c.dp, "h": c.h, "dimension": c.dim,
-                "case": self.case.text, "parsph_version": __version__}
+        write_snapshot(path, self.ps, {"time": self.t, "step": self.step_no, "dp": c.dp, "h": c.h,
+                                       "dimension": c.dim, "case": self.case.text,
+                                       "parsph_version": __version__})
+        self.last_snapshot_step = self.step_no
 
     def run(self) -> dict:
         """Step to time.end, writing snapshots, gauges and summary.json; returns the summary."""
@@ -171,7 +177,7 @@ class Simulation:
         self.output.mkdir(parents=True, exist_ok=True)
         compile_s = self.compile()
         interval = case.output.interval or case.time.end / 20
-        gauge_every = case.output.gauge_interval or 0.0
+        gauge_every = case.output.gauge_interval or case.time.end / 1000
         writer = GaugeWriter(self.output, [g["name"] for g in case.gauges])
         n_snap, next_snap, next_gauge = 0, 0.0, 0.0
         log_every, last_log = 5.0, time.perf_counter()
@@ -180,16 +186,20 @@ class Simulation:
         try:
             while True:
                 tio = time.perf_counter()
-                if self.t >= next_snap - 1e-12 * interval:
-                    write_snapshot(snapshot_path(self.output, n_snap), ps, self.snapshot_attrs())
+                done = self.t >= case.time.end * (1 - 1e-12) or \
+                    bool(case.time.max_steps and self.step_no >= case.time.max_steps)
+                snap_due = self.t >= next_snap - 1e-12 * interval
+                if snap_due or done or (case.gauges and self.t >= next_gauge - 1e-12):
+                    self.tait(ps.rho, ps.p, ps.cs)      # output pressure of the current density
+                if snap_due or (done and self.last_snapshot_step != self.step_no):
+                    self.write_snapshot(snapshot_path(self.output, n_snap))
                     n_snap += 1
                     next_snap = n_snap * interval
                 if case.gauges and self.t >= next_gauge - 1e-12:
                     writer.write(self.t, self.gauge_values())
                     next_gauge = self.t + gauge_every
                 self.timers["io"] += time.perf_counter() - tio
-                if self.t >= case.time.end * (1 - 1e-12) or \
-                        (case.time.max_steps and self.step_no >= case.time.max_steps):
+                if done:
                     break
                 self.step()
                 if not self.quiet and time.perf_counter() - last_log > log_every:
@@ -198,7 +208,8 @@ class Simulation:
         except RunError as exc:
             error = str(exc)
             tio = time.perf_counter()
-            write_snapshot(self.output / "snap_failed.h5", ps, self.snapshot_attrs())
+            self.tait(ps.rho, ps.p, ps.cs)
+            self.write_snapshot(self.output / "snap_failed.h5")
             self.timers["io"] += time.perf_counter() - tio
         finally:
             writer.close()
@@ -223,13 +234,15 @@ class Simulation:
     def _summary(self, loop_s, compile_s, n_snap, error) -> dict:
         ps, c = self.ps, self.const
         steps = self.step_no
+        forces = self.pass_count.get("all", 0) + self.pass_count.get("forces", 0)
         integration = self.timers["integration"] - self.timers["neighbours"] - self.timers["forces"]
         split = dict(self.timers, integration=max(integration, 0.0))
         return {"case": self.case.name, "n_fluid": ps.count(FLUID), "n_boundary": ps.count(BOUNDARY),
                 "n_steps": steps, "end_time": self.t, "loop_seconds": loop_s,
                 "compile_seconds": compile_s,
                 "particle_steps_per_second": ps.n * steps / loop_s if loop_s > 0 else 0.0,
-                "force_evaluations_per_step": self.evaluations / steps if steps else 0.0,
+                "force_evaluations_per_step": forces / steps if steps else 0.0,
+                "passes_per_step": {k: v / steps for k, v in self.pass_count.items()} if steps else {},
                 "sorts_per_step": self.sorts / steps if steps else 0.0,
                 "time_split_seconds": split, "snapshots": n_snap, "h": c.h, "c0": c.c0,
                 "output": str(self.output), "error": error}

@@ -42,12 +42,12 @@ def error(case, overrides=()):
 # ----------------------------------------------------------------------------- valid cases
 def test_defaults_filled():
     case = load_case(base())
-    assert case.physics.kernel == "wendland_c2"
+    assert case.physics.kernel == "cubic"
     assert case.physics.reinit.every == 40
-    assert case.physics.reinit.method == "shepard"
+    assert case.physics.reinit.method == "mls"
     assert case.physics.eos.gamma == 7.0
     assert case.particles.hdx == 1.3
-    assert case.time.integrator == "verlet"
+    assert case.time.integrator == "predictor_corrector"
     assert case.time.dt is None and case.physics.gravity is None
     assert case.gauges == [{"type": "front", "name": "front", "axis": 0}]
     assert case["particles"]["dp"] == 0.01
@@ -110,7 +110,7 @@ def test_pickle():
 
 
 def test_null_section_is_empty():
-    assert load_case(base(physics=None)).physics.kernel == "wendland_c2"
+    assert load_case(base(physics=None)).physics.kernel == "cubic"
 
 
 def test_3d_vectors():

@@ -74,7 +74,7 @@ SCHEMA: dict = {
                     minimum=0.0, exclusive_minimum=True),
     },
     "physics": {
-        "kernel": Key("choice", "wendland_c2", choices=KERNELS,
+        "kernel": Key("choice", "cubic", choices=KERNELS,
                       doc="smoothing kernel (eqs. 32, 42-46, Wendland C2)"),
         "gravity": Key("vector", None, nullable=True, unit="m/s^2",
                        doc="gravity vector; default (0, -9.81) in 2D, (0, 0, -9.81) in 3D"),
@@ -100,7 +100,7 @@ SCHEMA: dict = {
             "eta": Key("float", 0.1, doc="phi^2 of eq. 116 as (eta*h)^2", minimum=0.0, exclusive_minimum=True),
         },
         "reinit": {
-            "method": Key("choice", "shepard", choices=("none", "shepard", "mls"),
+            "method": Key("choice", "mls", choices=("none", "shepard", "mls"),
                           doc="density re-initialisation: Shepard (eq. 57 form of eq. 76) or MLS"),
             "every": Key("int", 40, doc="steps between re-initialisations", minimum=1),
         },
@@ -118,7 +118,7 @@ SCHEMA: dict = {
     },
     "time": {
         "end": Key("float", doc="simulated end time", unit="s", minimum=0.0, exclusive_minimum=True),
-        "integrator": Key("choice", "verlet", choices=("predictor_corrector", "verlet"),
+        "integrator": Key("choice", "predictor_corrector", choices=("predictor_corrector", "verlet"),
                           doc="Monaghan's predictor-corrector (eqs. 90-91) or velocity Verlet (eqs. 100-102)"),
         "cfl": Key("float", 0.2, doc="Courant number of the time-step conditions", minimum=0.0,
                    exclusive_minimum=True, maximum=1.0),
@@ -137,7 +137,7 @@ SCHEMA: dict = {
                         doc="simulated time between snapshots; default: time.end / 20"),
         "directory": Key("str", None, nullable=True, doc="run folder; default runs/NAME (--output overrides)"),
         "gauge_interval": Key("float", None, nullable=True, unit="s", minimum=0.0, exclusive_minimum=True,
-                              doc="simulated time between gauge samples; default: every step"),
+                              doc="simulated time between gauge samples; default: time.end / 1000"),
     },
     "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall, ...}", item=GEOMETRY_ITEM),
     "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure, name: ...}", item=GAUGE_ITEM),

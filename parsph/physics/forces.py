@@ -99,6 +99,8 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
     """Compile the pair loop for one set of effects.
 
     ``viscosity`` is None (compiled out) or ``(alpha, beta, eta)`` with phi^2 = (eta h)^2.
+    ``momentum`` None compiles a continuity-only pass, ``continuity`` None a momentum-only pass
+    (the two halves of a split step); each pass overwrites only the outputs it computes.
     The returned function is ``force_pass(x, v, rho, m, p, cs, kind, origin, shape, cell_start,
     gravity, a, drhodt, phimax)``; it overwrites ``a`` (gravity included, eq. 77), ``drhodt``
     and ``phimax``.
@@ -109,9 +111,11 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
     grad_scale = kernel.sigma(dim) / h ** (dim + 2)   # fij = grad_scale * f'(q) / q
     inv_h = 1.0 / h
     tiny = 1e-24 * h * h
-    pressure_term = MOMENTUM[momentum]
-    density_term = CONTINUITY[continuity]
-    use_visc = viscosity is not None
+    with_momentum = momentum is not None
+    with_continuity = continuity is not None
+    pressure_term = MOMENTUM[momentum or "eq84"]
+    density_term = CONTINUITY[continuity or "eq75"]
+    use_visc = viscosity is not None and with_momentum
     visc = make_artificial_viscosity(viscosity[0], viscosity[1], h, (viscosity[2] * h) ** 2) \
         if use_visc else None
     three = dim == 3
@@ -139,14 +143,18 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
         vdx = vidx - vjdx
         rho_i = rho[i]
         rho_j = rho[j]
+        drho_i = 0.0
+        if with_continuity:
+            drho_i, drho_j = density_term(vdx, vidx, vjdx, fij, rho_i, rho_j, m[i], m[j])
+            drhodt[j] += drho_j
+        if not with_momentum:
+            return 0.0, 0.0, 0.0, drho_i, 0.0
         big_p = pressure_term(p[i], p[j], rho_i, rho_j)
         phi_abs = 0.0
         if use_visc:
             pi_ij, phi_abs = visc(vdx, r2, cs[i], cs[j], rho_i, rho_j)
             big_p += pi_ij
             phimax[j] = max(phimax[j], phi_abs)
-        drho_i, drho_j = density_term(vdx, vidx, vjdx, fij, rho_i, rho_j, m[i], m[j])
-        drhodt[j] += drho_j
         s_i = m[j] * big_p * fij
         s_j = m[i] * big_p * fij
         a[j, 0] += s_j * dx0
@@ -159,9 +167,11 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
     @nb.njit(error_model="numpy")
     def force_pass(x, v, rho, m, p, cs, kind, origin, shape, cell_start, gravity, a, drhodt,
                    phimax):
-        a[:] = 0.0
-        drhodt[:] = 0.0
-        phimax[:] = 0.0
+        if with_momentum:
+            a[:] = 0.0
+            phimax[:] = 0.0
+        if with_continuity:
+            drhodt[:] = 0.0
         nx, ny, nz = shape[0], shape[1], shape[2]
         for cz in range(nz):
             for cy in range(ny):
@@ -191,14 +201,16 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
                                 a2 += t2
                                 drho += t3
                                 phi = max(phi, t4)
-                        a[i, 0] += a0
-                        if dim > 1:
-                            a[i, 1] += a1
-                        if three:
-                            a[i, 2] += a2
-                        drhodt[i] += drho
-                        phimax[i] = max(phimax[i], phi)
-        for i in range(x.shape[0]):            # gravity on fluid; walls do not accelerate
+                        if with_momentum:
+                            a[i, 0] += a0
+                            if dim > 1:
+                                a[i, 1] += a1
+                            if three:
+                                a[i, 2] += a2
+                            phimax[i] = max(phimax[i], phi)
+                        if with_continuity:
+                            drhodt[i] += drho
+        for i in range(x.shape[0] if with_momentum else 0):   # gravity on fluid; walls stay
             for d in range(dim):
                 a[i, d] = a[i, d] + gravity[d] if kind[i] != BOUNDARY else 0.0
 
