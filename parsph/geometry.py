@@ -20,16 +20,6 @@ def lattice(lo, hi, dp: float, offset: float = 0.5) -> np.ndarray:
     return np.stack([g.ravel() for g in grids], axis=1)
 
 
-def _outside_inner(points, lo, hi, depth, tol):
-    """Mask of points at least ``depth`` outside the inner box: beyond a side wall or below the floor."""
-    up = points.shape[1] - 1
-    below_floor = points[:, up] <= lo[up] - depth + tol
-    side = np.zeros(len(points), dtype=bool)
-    for d in range(up):
-        side |= (points[:, d] <= lo[d] - depth + tol) | (points[:, d] >= hi[d] + depth - tol)
-    return below_floor | side
-
-
 def _axis_points(lo, hi, dp, offset):
     """Coordinates lo + (k + offset) dp within [lo, hi] (whole cells)."""
     n = int(np.rint((hi - lo) / dp))
@@ -78,12 +68,30 @@ def tank(lo, hi, dp: float, layout: str = "lattice", layers: int = 3) -> np.ndar
     if layout == "staggered":
         faces = [(up, -1)] + [(d, side) for d in range(up) for side in (-1, 1)]
         return _unique_points(np.concatenate([_face_rows(lo, hi, dp, n, s) for n, s in faces]), dp)
-    pad = layers * dp
-    outer_lo = lo - pad
-    outer_hi = hi + pad
+    return np.concatenate([lattice(a, b, dp) for a, b in _wall_slabs(lo, hi, layers * dp)])
+
+
+def _wall_slabs(lo, hi, pad):
+    """Boxes of the lattice layout: the floor under everything, then walls normal to each
+    horizontal axis in turn (earlier walls span the corners), so no full-box lattice is made."""
+    up = len(lo) - 1
+    outer_lo, outer_hi = lo - pad, hi + pad
     outer_hi[up] = hi[up]
-    pts = lattice(outer_lo, outer_hi, dp)
-    return pts[_outside_inner(pts, lo, hi, 0.5 * dp, 1e-9 * dp)]
+    floor_hi = outer_hi.copy()
+    floor_hi[up] = lo[up]
+    slabs = [(outer_lo.copy(), floor_hi)]
+    for d in range(up):
+        for side in (-1, 1):
+            a, b = outer_lo.copy(), outer_hi.copy()
+            a[up] = lo[up]
+            for e in range(d):                   # axes already walled: stay inside them
+                a[e], b[e] = lo[e], hi[e]
+            if side < 0:
+                b[d] = lo[d]
+            else:
+                a[d] = hi[d]
+            slabs.append((a, b))
+    return slabs
 
 
 def build(geometry: list[dict], dp: float, layout: str, layers: int):

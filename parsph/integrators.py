@@ -58,6 +58,8 @@ class Verlet:
     same time as x_{n+1}.  That takes two passes per step (continuity at the half drift, then
     momentum at x_{n+1}).  With one fused pass the pressure lags the positions by half a step,
     which was measured to be unstable at the free surface of the hydrostatic tank.
+    Second order for forces that do not depend on velocity: a_{n+1} is evaluated with
+    v_{n+1/2}, so the artificial viscosity term makes it first order in its (small) share.
     """
     name = "verlet"
     passes = ("density", "forces")
@@ -66,12 +68,15 @@ class Verlet:
         self.rho0 = rho0
 
     def prepare(self, ps):
-        pass
+        ps.add("rho_n", ps.rho.copy())
 
     def step(self, ps, dt: float, evaluate) -> None:
         _advance(ps.v, ps.a, 0.5 * dt, ps.kind, True)
         _advance(ps.x, ps.v, 0.5 * dt, ps.kind, True)
+        ps.rho_n[:] = ps.rho           # rho_{n+1/2} from the last rate: eqs. 75/73 carry rho_i
+        _advance_density(ps.rho, ps.drhodt, 0.5 * dt, ps.kind, self.rho0)
         evaluate(ps, "density")
+        ps.rho[:] = ps.rho_n
         _advance_density(ps.rho, ps.drhodt, dt, ps.kind, self.rho0)
         _advance(ps.x, ps.v, 0.5 * dt, ps.kind, True)
         evaluate(ps, "forces")

@@ -53,23 +53,29 @@ def cell_of(x, i, origin, inv_size, shape):
 
 @nb.njit(cache=True, error_model="numpy")
 def _counting_sort(x, origin, size, shape):
-    """Row order that sorts particles by linear cell index (stable), and the cell start table."""
+    """Row order that sorts particles by linear cell index (stable), and the cell start table.
+
+    int32 throughout and no per-particle key array: the cell is computed again in the scatter,
+    which is cheaper than storing it (memory is the budget here, see tools/bench_memory.py).
+    """
     n = x.shape[0]
     ncell = shape[0] * shape[1] * shape[2]
-    key = np.empty(n, dtype=np.int64)
-    start = np.zeros(ncell + 1, dtype=np.int64)
+    start = np.zeros(ncell + 1, dtype=np.int32)
     inv = 1.0 / size
     for i in range(n):
         c0, c1, c2 = cell_of(x, i, origin, inv, shape)
-        key[i] = c0 + shape[0] * (c1 + shape[1] * c2)
-        start[key[i] + 1] += 1
+        start[c0 + shape[0] * (c1 + shape[1] * c2) + 1] += 1
     for c in range(ncell):
         start[c + 1] += start[c]
-    fill = start[:ncell].copy()
-    order = np.empty(n, dtype=np.int64)
-    for i in range(n):
-        order[fill[key[i]]] = i
-        fill[key[i]] += 1
+    order = np.empty(n, dtype=np.int32)
+    for i in range(n):                       # start[c] runs up to the old start[c + 1] ...
+        c0, c1, c2 = cell_of(x, i, origin, inv, shape)
+        c = c0 + shape[0] * (c1 + shape[1] * c2)
+        order[start[c]] = i
+        start[c] += 1
+    for c in range(ncell, 0, -1):            # ... so shift it back by one cell
+        start[c] = start[c - 1]
+    start[0] = 0
     return order, start
 
 

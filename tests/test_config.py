@@ -372,3 +372,13 @@ def test_docs_table_mentions_every_key():
     assert all(line.count(" | ") == 5 for line in lines[2:])  # '|' inside docs is escaped
     assert "| `particles.dp` | number | **required** | m | > 0 |" in table
     assert "`wendland_c2`" in table and "geometry[type=fluid_box].min" in table
+
+
+def test_exponent_floats_are_numbers(tmp_path):
+    """YAML 1.1 reads 1e-5 as a string; parsph reads it as a number, in files and in --set."""
+    assert parse_override("time.dt=2e-6") == ("time.dt", 2e-6)
+    text = yaml.safe_dump(base()).replace("time:\n", "time:\n  dt: 5e-5\n  max_steps: 3\n")
+    path = tmp_path / "c.yaml"
+    path.write_text(text)
+    case = load_case(path)
+    assert case.time.dt == 5e-5 and case.time.max_steps == 3

@@ -14,7 +14,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 import parsph  # noqa: E402
 
 A = 0.05715
-VARIANTS = {"on (alpha = 0.15)": ["physics.viscosity.alpha=0.15"],
+VARIANTS = {"on (alpha = 0.1)": ["physics.viscosity.alpha=0.1"],
             "off (alpha = 0)": ["physics.viscosity.alpha=0.0"],
             "compiled out": ["physics.viscosity.type=none"]}
 

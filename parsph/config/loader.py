@@ -13,7 +13,25 @@ import re
 from collections.abc import Mapping
 from pathlib import Path
 
+import re
+
 import yaml
+
+
+class _Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2 floats: ``1e-5`` is a number, not the string '1e-5'."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^[-+]?(?:[0-9][0-9_]*\.[0-9_]*(?:[eE][-+]?[0-9]+)?|\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                   |[0-9][0-9_]*[eE][-+]?[0-9]+|\.(?:inf|Inf|INF)|[-+]\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""",
+               re.X),
+    list("-+0123456789."))
+
+
+def _yaml(text: str):
+    return yaml.load(text, Loader=_Loader)
 
 from .schema import REQUIRED, SCHEMA, Key
 
@@ -242,12 +260,12 @@ def _cross_check(case: dict):
 
 
 def parse_override(text: str) -> tuple[str, object]:
-    """``"time.end=0.1"`` -> ``("time.end", 0.1)``; the value is parsed with yaml.safe_load."""
+    """``"time.end=0.1"`` -> ``("time.end", 0.1)``; the value is parsed as YAML (1.2 floats)."""
     key, sep, value = str(text).partition("=")
     if not sep or not key.strip():
         raise CaseError(f"bad override {text!r}: expected KEY=VALUE, e.g. time.end=0.1")
     try:
-        return key.strip(), yaml.safe_load(value)
+        return key.strip(), _yaml(value)
     except yaml.YAMLError as exc:
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise CaseError(f"bad override {text!r}: the value is not valid YAML ({problem})") from None
@@ -284,7 +302,7 @@ def _read(path: str) -> tuple[object, str]:
     except (OSError, UnicodeDecodeError) as exc:
         raise CaseError(f"cannot read case file '{path}': {getattr(exc, 'strerror', None) or exc}") from None
     try:
-        return yaml.safe_load(text), text
+        return _yaml(text), text
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         where = f", line {mark.line + 1}, column {mark.column + 1}" if mark else ""

@@ -1,0 +1,57 @@
+"""Memory per particle: resident memory of the default case at two sizes, each in a fresh process.
+
+    .venv/bin/python tools/bench_memory.py [--divisors 160 480] [--steps 50]
+
+RSS is read after the run with the simulation still alive (its arrays resident), and also the
+peak RSS.  Bytes per particle = (RSS_large - RSS_small) / (N_large - N_small): the fixed start-up
+cost (Python, numba, compiled code) cancels.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CHILD = """
+import json, resource, sys, tempfile
+sys.path.insert(0, {root!r})
+import parsph
+case = parsph.load_case({case!r}, ["particles.dp={dp}", "time.max_steps={steps}", "time.end=10",
+                                   "output.interval=100"])
+with tempfile.TemporaryDirectory() as out:
+    sim = parsph.Simulation(case, output=out, quiet=True)
+    s = sim.run()
+    with open("/proc/self/statm") as f:
+        rss = int(f.read().split()[1]) * resource.getpagesize()
+print(json.dumps({{"n": s["n_fluid"] + s["n_boundary"], "rss": rss,
+                  "peak": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}}))
+"""
+
+
+def measure(divisor, steps):
+    code = CHILD.format(root=str(ROOT), case=str(ROOT / "cases" / "dam_break_2d.yaml"),
+                        dp=0.05715 / divisor, steps=steps)
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--divisors", type=float, nargs=2, default=[160.0, 480.0])
+    ap.add_argument("--steps", type=int, default=50)
+    args = ap.parse_args()
+    small, large = (measure(d, args.steps) for d in args.divisors)
+    per = (large["rss"] - small["rss"]) / (large["n"] - small["n"])
+    peak = (large["peak"] - small["peak"]) / (large["n"] - small["n"])
+    for label, m in (("small", small), ("large", large)):
+        print(f"{label}: {m['n']} particles, RSS {m['rss'] / 2**20:.1f} MiB, "
+              f"peak {m['peak'] / 2**20:.1f} MiB")
+    print(f"bytes per particle beyond the fixed start-up cost: {per:.0f} resident, {peak:.0f} peak")
+    print(f"fixed start-up cost: {(small['rss'] - per * small['n']) / 2**20:.1f} MiB")
+
+
+if __name__ == "__main__":
+    main()
