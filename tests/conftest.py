@@ -37,3 +37,23 @@ def read_data(name: str) -> dict:
     header = rows[0].split(",")
     values = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
     return {h: values[:, k] for k, h in enumerate(header)}
+
+
+def run_pass(fp, x, v, rho, m, p, cs, kind, gravity, cell):
+    """Sort by cell, run a compiled force pass, return (a, drhodt, phimax) in the caller's row
+    order.  The outputs start as NaN: the pass must overwrite every one it computes."""
+    from parsph.neighbours import build_grid
+    x = np.asarray(x, float)
+    n = len(x)
+    order, grid = build_grid(x, cell)
+    assert grid.size == cell
+    cols = [np.ascontiguousarray(np.asarray(arr)[order]) for arr in (x, v, rho, m, p, cs)]
+    kind_s = np.ascontiguousarray(np.asarray(kind, dtype=np.int8)[order])
+    a = np.full((n, x.shape[1]), np.nan)
+    drhodt = np.full(n, np.nan)
+    phimax = np.full(n, np.nan)
+    fp(*cols, kind_s, grid.origin, grid.shape, grid.cell_start, np.asarray(gravity, float),
+       a, drhodt, phimax)
+    inv = np.empty_like(order)
+    inv[order] = np.arange(n)
+    return a[inv], drhodt[inv], phimax[inv]

@@ -16,26 +16,11 @@ from parsph.kernels import KERNELS, get_kernel
 from parsph.neighbours import build_grid
 from parsph.physics.forces import build_force_pass
 
+from .conftest import run_pass
+
 H = 0.013
 AV = (0.5, 1.0, 0.1)      # shared with test_pair_terms.py so the 2D pass compiles once
 KERNEL = "cubic"
-
-
-def run_pass(fp, x, v, rho, m, p, cs, kind, gravity, cell):
-    """Sort by cell, run the pass, return (a, drhodt, phimax) in the caller's row order."""
-    n, dim = x.shape
-    order, grid = build_grid(x, cell)
-    assert grid.size == cell
-    cols = [np.ascontiguousarray(arr[order]) for arr in (x, v, rho, m, p, cs)]
-    kind_s = np.ascontiguousarray(kind[order].astype(np.int8))
-    a = np.full((n, dim), np.nan)
-    drhodt = np.full(n, np.nan)
-    phimax = np.full(n, np.nan)
-    fp(*cols, kind_s, grid.origin, grid.shape, grid.cell_start, np.asarray(gravity, float),
-       a, drhodt, phimax)
-    inv = np.empty_like(order)
-    inv[order] = np.arange(n)
-    return a[inv], drhodt[inv], phimax[inv]
 
 
 def brute_force(x, v, rho, m, p, cs, kind, gravity, kernel_name, momentum, continuity, visc):

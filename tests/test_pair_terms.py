@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 
 from parsph.kernels import get_kernel
-from parsph.neighbours import build_grid
 from parsph.physics.forces import build_force_pass
+
+from .conftest import run_pass as shared_run_pass
 
 DIM = 2
 KERNEL = "cubic"
@@ -27,23 +28,7 @@ NOGRAV = np.zeros(DIM)
 
 
 def run_pass(fp, x, v, rho, m, p, cs, kind, gravity, cell=SUPPORT):
-    """Sort by cell, run the pass, return (a, drhodt, phimax) in the caller's row order.
-
-    The output arrays are pre-filled with NaN: the pass must overwrite them.
-    """
-    x = np.asarray(x, float)
-    n = len(x)
-    order, grid = build_grid(x, cell)
-    cols = [np.ascontiguousarray(np.asarray(arr)[order]) for arr in (x, v, rho, m, p, cs)]
-    kind_s = np.ascontiguousarray(np.asarray(kind, dtype=np.int8)[order])
-    a = np.full((n, x.shape[1]), np.nan)
-    drhodt = np.full(n, np.nan)
-    phimax = np.full(n, np.nan)
-    fp(*cols, kind_s, grid.origin, grid.shape, grid.cell_start, np.asarray(gravity, float),
-       a, drhodt, phimax)
-    inv = np.empty_like(order)
-    inv[order] = np.arange(n)
-    return a[inv], drhodt[inv], phimax[inv]
+    return shared_run_pass(fp, x, v, rho, m, p, cs, kind, gravity, cell)
 
 
 def grad_w(xa, xb):

@@ -6,7 +6,7 @@ validates a case against this tree, fills defaults, and applies ``--set a.b.c=va
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 REQUIRED = object()  # sentinel default: the key must be given

@@ -37,3 +37,19 @@ def test_water_stays_at_rest(tmp_path, layout, integrator):
     for k in range(5):          # every snapshot: no fluid particle below the floor
         data, _ = read_snapshot(tmp_path / f"snap_{k:05d}.h5")
         assert data["position"][data["kind"] == FLUID, 1].min() > 0.0
+
+
+@pytest.mark.parametrize("periods", [5, pytest.param(20, marks=pytest.mark.long)])
+def test_water_stays_at_rest_3d(tmp_path, periods):
+    """The same code path in 3D (cases/hydrostatic_3d.yaml, H = 0.2 m, 2000 fluid particles
+    10 deep), for 5 sqrt(H/g) in the suite and the full 20 sqrt(H/g) with --long."""
+    depth, dp = 0.2, 0.02
+    end = periods * math.sqrt(depth / 9.81)
+    case = parsph.load_case(ROOT / "cases" / "hydrostatic_3d.yaml",
+                            [f"time.end={end}", f"output.interval={end}"])
+    sim = parsph.Simulation(case, output=tmp_path, quiet=True)
+    sim.run()
+    m = still_water_metrics(sim, tmp_path / "gauges" / "bed_pressure.csv", dp, depth)
+    assert m["speed_ratio"] < 0.01, m
+    assert m["pressure_error"] < 0.03, m
+    assert m["lowest_fluid"] > 0.0, m
