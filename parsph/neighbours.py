@@ -2,8 +2,12 @@
 
 Particles are binned in square (cubic) cells whose side is the kernel support plus a skin, then
 sorted by cell with a counting sort, so that each cell's particles are one contiguous row range
-``cell_start[c] : cell_start[c + 1]``.  The grid spans the bounding box of whatever particles it
-is given (owned plus ghosts, later), so it knows nothing of a global domain.  The sort stays
+``cell_start[0, c] : cell_start[0, c + 1]``.  Rows may come in two blocks: *active* rows
+[0, n_active), for which the passes compute, then *passive* rows (ghost copies of particles that
+live elsewhere), which act on active rows but get nothing computed; each block is sorted by cell
+on its own (``cell_start[1]`` for the passive block), so the active rows stay a prefix.
+The grid spans the bounding box of the rows it is given, on a lattice of cells anchored at a
+fixed point (the domain corner), so every process that sees a region bins it identically.  The sort stays
 valid while no particle has moved more than half the skin: every pair closer than the support
 is then still in the same or adjacent cells (Verlet's skin idea applied to cells).  No neighbour lists
 are stored: the force pass walks the cells directly (a half stencil, each pair once).
@@ -22,7 +26,7 @@ class CellGrid:
     origin: np.ndarray
     size: float
     shape: np.ndarray
-    cell_start: np.ndarray   # (ncells + 1,) row ranges of the sorted particles
+    cell_start: np.ndarray   # (2, ncells + 1): row ranges of the active and the passive block
 
 
 @nb.njit(cache=True)
@@ -91,16 +95,26 @@ def max_displacement(x, x_ref):
     return np.sqrt(worst)
 
 
-def build_grid(x: np.ndarray, size: float) -> tuple[np.ndarray, CellGrid]:
-    """Sort order and cell grid for positions ``x``; apply the order before using the grid."""
-    dim = x.shape[1]
-    if len(x) == 0:
+def build_grid(x: np.ndarray, size: float, n_active: int | None = None,
+               anchor: np.ndarray | None = None) -> tuple[np.ndarray, CellGrid]:
+    """Sort order and cell grid for positions ``x``; apply the order before using the grid.
+
+    The order keeps rows [0, n_active) (default: all) within that prefix.  ``anchor``: a point
+    on the cell lattice (default: the bounding-box corner).
+    """
+    n, dim = x.shape
+    n_active = n if n_active is None else n_active
+    if n == 0:
         lo = hi = np.zeros(dim)
     else:
         lo, hi = _bounds(x)
+    if anchor is not None:
+        lo = anchor[:dim] + np.floor((lo - anchor[:dim]) / size) * size
     shape = np.ones(3, dtype=np.int64)
     shape[:dim] = np.floor((hi - lo) / size).astype(np.int64) + 1
     origin = np.zeros(3)
     origin[:dim] = lo
-    order, start = _counting_sort(x, origin, size, shape)
-    return order, CellGrid(origin, size, shape, start)
+    order_a, start_a = _counting_sort(x[:n_active], origin, size, shape)
+    order_p, start_p = _counting_sort(x[n_active:], origin, size, shape)
+    order = np.concatenate([order_a, order_p + n_active]).astype(np.int32)
+    return order, CellGrid(origin, size, shape, np.stack([start_a, start_p + n_active]))

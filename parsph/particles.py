@@ -15,7 +15,7 @@ KIND_NAMES = {FLUID: "fluid", BOUNDARY: "boundary"}
 
 
 class ParticleSet:
-    """Named particle fields, all with the same first dimension.
+    """Named particle fields, all with the same first dimension; owned rows first, then ghosts.
 
     Fields always present: ``x`` and ``v`` (n, dim), ``rho``, ``m``, ``p``, ``cs``, ``drhodt``
     (n,), ``a`` (n, dim), ``kind`` (int8) and ``id`` (int64).  Integrators add their history
@@ -35,6 +35,7 @@ class ParticleSet:
         for name in ("p", "cs", "drhodt"):
             self.add(name, np.zeros(n))
         self.add("a", np.zeros((n, dim)))
+        self.n_local = n        # rows [0, n_local) are owned; the rest are ghost copies
 
     def add(self, name: str, array: np.ndarray) -> None:
         if self.fields and len(array) != self.n:
@@ -42,23 +43,76 @@ class ParticleSet:
         self.fields[name] = array
         setattr(self, name, array)
 
+    def _replace_all(self, fields: dict) -> None:
+        """Swap in a whole new set of arrays (re-ordered, filtered or extended rows)."""
+        self.fields = fields
+        for name, arr in fields.items():
+            setattr(self, name, arr)
+
     @property
     def n(self) -> int:
         return len(self.fields["x"]) if self.fields else 0
 
     def count(self, kind: int) -> int:
-        return int(np.count_nonzero(self.kind == kind))
+        """Owned particles of one kind."""
+        return int(np.count_nonzero(self.owned().kind == kind))
+
+    def owned(self) -> "RowView":
+        """The owned rows [0, n_local) as views: what integrators and diagnostics work on."""
+        return RowView(self, self.n_local)
+
+    def drop_ghosts(self) -> None:
+        """Keep the owned rows [0, n_local) only."""
+        if self.n_local < self.n:
+            self._replace_all({k: a[:self.n_local].copy() for k, a in self.fields.items()})
+
+    def take(self, rows: np.ndarray) -> dict:
+        """Copies of every field at ``rows`` (to send a particle's whole state elsewhere)."""
+        return {name: arr[rows] for name, arr in self.fields.items()}
+
+    def append(self, block: dict) -> None:
+        """Add rows given as {field: array}; fields missing from ``block`` get zeros."""
+        count = len(next(iter(block.values()))) if block else 0
+        new = {}
+        for name, arr in self.fields.items():
+            extra = block.get(name)
+            if extra is None:
+                extra = np.zeros((count,) + arr.shape[1:], dtype=arr.dtype)
+            new[name] = np.concatenate([arr, extra.astype(arr.dtype, copy=False)])
+        self._replace_all(new)
+
+    def keep(self, mask: np.ndarray) -> None:
+        """Keep only the rows where ``mask`` is true (no ghosts may be present)."""
+        self._replace_all({k: a[mask] for k, a in self.fields.items()})
+        self.n_local = self.n
 
     def permute(self, order: np.ndarray) -> None:
         """Re-order every field by ``order`` (new row k = old row order[k])."""
+        new = {}
         for name, arr in self.fields.items():
             out = np.empty_like(arr)
             _take_rows(arr.reshape(len(arr), -1), order, out.reshape(len(arr), -1))
-            self.add(name, out)
+            new[name] = out
+        self._replace_all(new)
 
     def sorted_by_id(self, name: str) -> np.ndarray:
-        """Field ``name`` ordered by particle id (the order of output files)."""
-        return self.fields[name][np.argsort(self.id, kind="stable")]
+        """Owned rows of field ``name`` ordered by particle id (the order of output files)."""
+        own = self.owned()
+        return own.fields[name][np.argsort(own.id, kind="stable")]
+
+
+class RowView:
+    """Leading rows of a ParticleSet, as views of its arrays (valid until it is re-ordered)."""
+
+    def __init__(self, ps: ParticleSet, n: int):
+        self.dim = ps.dim
+        self.n = n
+        self.fields = {name: arr[:n] for name, arr in ps.fields.items()}
+        for name, arr in self.fields.items():
+            setattr(self, name, arr)
+
+    def count(self, kind: int) -> int:
+        return int(np.count_nonzero(self.kind == kind))
 
 
 @nb.njit(cache=True)

@@ -36,12 +36,11 @@ def lattice(dim, seed, amplitude=0.25):
 def run_reinit(method, x, rho, m, kind, n_update=None, cell=SUPPORT):
     """Sort, re-initialise, return the new densities in the caller's row order."""
     dim = x.shape[1]
-    order, grid = build_grid(x, cell)
+    order, grid = build_grid(x, cell, n_active=n_update)   # rows >= n_update: passive block
     fn = build_reinit(dim, KERNEL, H, method)
-    n_update = len(x) if n_update is None else n_update
     out = fn(np.ascontiguousarray(x[order]), np.ascontiguousarray(rho[order]),
              np.ascontiguousarray(m[order]), np.ascontiguousarray(kind[order].astype(np.int8)),
-             grid.origin, grid.shape, grid.cell_start, grid.size, n_update)
+             grid.origin, grid.shape, grid.cell_start, grid.size)
     inv = np.empty_like(order)
     inv[order] = np.arange(len(x))
     return out[inv], order
@@ -150,10 +149,9 @@ def test_rows_beyond_n_update_unchanged(method):
     rho = rng.uniform(990.0, 1010.0, len(x))
     m = rho * DP ** 2
     kind = np.zeros(len(x), dtype=np.int8)
-    full, order = run_reinit(method, x, rho, m, kind)
+    full, _ = run_reinit(method, x, rho, m, kind)
     n_update = len(x) // 3
     part, _ = run_reinit(method, x, rho, m, kind, n_update=n_update)
-    updated = np.zeros(len(x), dtype=bool)
-    updated[order[:n_update]] = True                   # the first n_update rows after sorting
+    updated = np.arange(len(x)) < n_update             # the active block: rows [0, n_update)
     np.testing.assert_array_equal(part[~updated], rho[~updated])
     np.testing.assert_array_equal(part[updated], full[updated])

@@ -116,6 +116,14 @@ SCHEMA: dict = {
                     doc="cell side = support * (1 + skin); particles are re-sorted into cells only "
                         "when one has moved more than half the skin since the last sort"),
     },
+    "parallel": {
+        "axis": Key("int", None, nullable=True, minimum=0, maximum=2,
+                    doc="slab axis; default: the longest extent of the domain"),
+        "balance": Key("bool", True, doc="place slab edges at cost quantiles (false: equal widths "
+                                         "over the domain, slabs may be empty)"),
+        "imbalance": Key("float", 0.1, minimum=0.0,
+                         doc="move the edges when max/mean rank cost - 1 exceeds this"),
+    },
     "time": {
         "end": Key("float", doc="simulated end time", unit="s", minimum=0.0, exclusive_minimum=True),
         "integrator": Key("choice", "predictor_corrector", choices=("predictor_corrector", "verlet"),

@@ -24,14 +24,15 @@ def snapshot_path(folder: Path, index: int) -> Path:
     return Path(folder) / f"snap_{index:05d}.h5"
 
 
-def write_snapshot(path: Path, ps, attrs: dict) -> None:
+def write_snapshot(path: Path, fields: dict, attrs: dict) -> None:
+    """Write particle ``fields`` (parsph names, e.g. 'x', 'rho') ordered by id, then rename."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    order = np.argsort(ps.id, kind="stable")
+    order = np.argsort(fields["id"], kind="stable")
     with h5py.File(tmp, "w") as f:
         grp = f.create_group("particles")
         for out_name, field in FIELDS.items():
-            grp.create_dataset(out_name, data=ps.fields[field][order])
+            grp.create_dataset(out_name, data=fields[field][order])
         for key, value in attrs.items():
             f.attrs[key] = value
     os.replace(tmp, path)

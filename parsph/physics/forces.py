@@ -6,7 +6,9 @@ compiles one loop for exactly that set, so a disabled effect is not in the machi
 (no branch, no ``+ 0``).  Passes are memoised on their full key.
 
 The loop visits every pair once (half stencil over the cell grid: the own cell with j > i, and
-half of the neighbouring cells) and applies the pair to both particles, using the symmetry of
+half of the neighbouring cells) and applies the pair to both particles.  Rows after the active
+block (ghost copies, `parsph.neighbours`) act on active rows; pairs of two passive rows are
+skipped and nothing computed for a passive row is kept.  This relies on the symmetry of
 eqs. 75, 79, 83, 84 and 115 (reference sec. 3.5.1: "the force on a given particle due to ...
 another, is equal and opposite").  Notation: ``dx = x_i - x_j`` (eq. 121), ``r = |dx|``,
 ``fij = (dW/dr)/r`` so that ``grad_i W_ij = fij * dx``.  Boundary-boundary pairs are skipped:
@@ -164,9 +166,25 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
             a[j, 2] += s_j * dx2
         return -s_i * dx0, -s_i * dx1, -s_i * dx2, drho_i, phi_abs
 
+    @nb.njit(inline="always")
+    def sweep(i, j0, j1, bi, x, v, rho, m, p, cs, kind, a, drhodt, phimax):
+        """Pairs (i, j) for j in [j0, j1): j updated in place, i's sums returned."""
+        a0 = a1 = a2 = drho = phi = 0.0
+        for j in range(j0, j1):
+            if bi and kind[j] == BOUNDARY:
+                continue
+            t0, t1, t2, t3, t4 = pair(i, j, x, v, rho, m, p, cs, a, drhodt, phimax)
+            a0 += t0
+            a1 += t1
+            a2 += t2
+            drho += t3
+            phi = max(phi, t4)
+        return a0, a1, a2, drho, phi
+
     @nb.njit(error_model="numpy")
     def force_pass(x, v, rho, m, p, cs, kind, origin, shape, cell_start, gravity, a, drhodt,
                    phimax):
+        n_active = cell_start[0, -1]
         if with_momentum:
             a[:] = 0.0
             phimax[:] = 0.0
@@ -177,40 +195,44 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
             for cy in range(ny):
                 for cx in range(nx):
                     c = cx + nx * (cy + ny * cz)
-                    lo, hi = cell_start[c], cell_start[c + 1]
-                    for i in range(lo, hi):
-                        a0 = a1 = a2 = drho = phi = 0.0
-                        bi = kind[i] == BOUNDARY
-                        for s in range(-1, stencil.shape[0]):
-                            if s < 0:          # own cell, j > i
-                                j0, j1 = i + 1, hi
-                            else:
+                    for block in range(2):      # active rows, then passive (ghost) rows
+                        for i in range(cell_start[block, c], cell_start[block, c + 1]):
+                            bi = kind[i] == BOUNDARY
+                            a0 = a1 = a2 = drho = phi = 0.0
+                            if block == 0:      # own cell: later active rows, all passive rows
+                                t = sweep(i, i + 1, cell_start[0, c + 1], bi, x, v, rho, m, p,
+                                          cs, kind, a, drhodt, phimax)
+                                u = sweep(i, cell_start[1, c], cell_start[1, c + 1], bi, x, v,
+                                          rho, m, p, cs, kind, a, drhodt, phimax)
+                                a0, a1, a2 = t[0] + u[0], t[1] + u[1], t[2] + u[2]
+                                drho, phi = t[3] + u[3], max(t[4], u[4])
+                            for s in range(stencil.shape[0]):
                                 ox = cx + stencil[s, 0]
                                 oy = cy + stencil[s, 1]
                                 oz = cz + stencil[s, 2]
                                 if ox < 0 or ox >= nx or oy < 0 or oy >= ny or oz < 0 or oz >= nz:
                                     continue
                                 o = ox + nx * (oy + ny * oz)
-                                j0, j1 = cell_start[o], cell_start[o + 1]
-                            for j in range(j0, j1):
-                                if bi and kind[j] == BOUNDARY:
-                                    continue
-                                t0, t1, t2, t3, t4 = pair(i, j, x, v, rho, m, p, cs, a, drhodt, phimax)
-                                a0 += t0
-                                a1 += t1
-                                a2 += t2
-                                drho += t3
-                                phi = max(phi, t4)
-                        if with_momentum:
-                            a[i, 0] += a0
-                            if dim > 1:
-                                a[i, 1] += a1
-                            if three:
-                                a[i, 2] += a2
-                            phimax[i] = max(phimax[i], phi)
-                        if with_continuity:
-                            drhodt[i] += drho
-        for i in range(x.shape[0] if with_momentum else 0):   # gravity on fluid; walls stay
+                                for jb in range(2 - block):   # passive i: active j only
+                                    t = sweep(i, cell_start[jb, o], cell_start[jb, o + 1], bi, x,
+                                              v, rho, m, p, cs, kind, a, drhodt, phimax)
+                                    a0 += t[0]
+                                    a1 += t[1]
+                                    a2 += t[2]
+                                    drho += t[3]
+                                    phi = max(phi, t[4])
+                            if block == 1:
+                                continue
+                            if with_momentum:
+                                a[i, 0] += a0
+                                if dim > 1:
+                                    a[i, 1] += a1
+                                if three:
+                                    a[i, 2] += a2
+                                phimax[i] = max(phimax[i], phi)
+                            if with_continuity:
+                                drhodt[i] += drho
+        for i in range(n_active if with_momentum else 0):   # gravity on fluid; walls stay
             for d in range(dim):
                 a[i, d] = a[i, d] + gravity[d] if kind[i] != BOUNDARY else 0.0
 

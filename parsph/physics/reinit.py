@@ -62,7 +62,8 @@ def _solve_first_row(a, nb_):
 @lru_cache(maxsize=None)
 def build_reinit(dim: int, kernel_name: str, h: float, method: str):
     """Compile the re-initialisation for one kernel; ``reinit(x, rho, m, kind, origin, shape,
-    cell_start, cell_size, n_update)`` (cells at least the support wide) returns the new densities of rows [0, n_update) (others unchanged)."""
+    cell_start, cell_size)`` (cells at least the support wide) returns the new densities of the
+    active rows, summing over active and passive rows (others are returned unchanged)."""
     kernel = get_kernel(kernel_name)
     shape_fn = kernel.shape
     w_scale = kernel.sigma(dim) / h ** dim
@@ -72,7 +73,8 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
     nbasis = dim + 1
 
     @nb.njit(error_model="numpy")
-    def reinit(x, rho, m, kind, origin, shape, cell_start, cell_size, n_update):
+    def reinit(x, rho, m, kind, origin, shape, cell_start, cell_size):
+        n_update = cell_start[0, -1]
         out = rho.copy()
         inv_size = 1.0 / cell_size
         amat = np.zeros((nbasis, nbasis))
@@ -94,30 +96,31 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
                     for oy in range(max(c1 - 1, 0), min(c1 + 2, shape[1])):
                         for ox in range(max(c0 - 1, 0), min(c0 + 2, shape[0])):
                             o = ox + shape[0] * (oy + shape[1] * oz)
-                            for j in range(cell_start[o], cell_start[o + 1]):
-                                if kind[j] != FLUID:
-                                    continue
-                                r2 = 0.0
-                                for d in range(dim):
-                                    p[d + 1] = x[i, d] - x[j, d]
-                                    r2 += p[d + 1] * p[d + 1]
-                                if r2 >= support2:
-                                    continue
-                                w = w_scale * shape_fn(np.sqrt(r2) * inv_h)
-                                if pass_no == 0:
-                                    num += m[j] * w
-                                    den += m[j] / rho[j] * w
-                                    if mls:
-                                        p[0] = 1.0
-                                        vol_w = m[j] / rho[j] * w
-                                        for r in range(nbasis):
-                                            for c in range(nbasis):
-                                                amat[r, c] += vol_w * p[r] * p[c]
-                                else:
-                                    corr = b[0]
+                            for blk in range(2):
+                                for j in range(cell_start[blk, o], cell_start[blk, o + 1]):
+                                    if kind[j] != FLUID:
+                                        continue
+                                    r2 = 0.0
                                     for d in range(dim):
-                                        corr += b[d + 1] * p[d + 1]
-                                    num += m[j] * w * corr
+                                        p[d + 1] = x[i, d] - x[j, d]
+                                        r2 += p[d + 1] * p[d + 1]
+                                    if r2 >= support2:
+                                        continue
+                                    w = w_scale * shape_fn(np.sqrt(r2) * inv_h)
+                                    if pass_no == 0:
+                                        num += m[j] * w
+                                        den += m[j] / rho[j] * w
+                                        if mls:
+                                            p[0] = 1.0
+                                            vol_w = m[j] / rho[j] * w
+                                            for r in range(nbasis):
+                                                for c in range(nbasis):
+                                                    amat[r, c] += vol_w * p[r] * p[c]
+                                    else:
+                                        corr = b[0]
+                                        for d in range(dim):
+                                            corr += b[d + 1] * p[d + 1]
+                                        num += m[j] * w * corr
                 if pass_no == 1:
                     den = 1.0
             if den > 0.0:

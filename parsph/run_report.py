@@ -1,0 +1,81 @@
+"""Bookkeeping of a run: timers, counters, progress lines and the end-of-run summary."""
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+from .particles import BOUNDARY, FLUID
+
+TIMERS = ("neighbours", "halo", "migration", "forces", "integration", "io")
+COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances")
+LOG_EVERY = 5.0      # seconds between progress lines
+
+
+class RunReport:
+    """Timers and counters of one rank; `summary` combines the ranks."""
+
+    def __init__(self, sim, quiet: bool):
+        self.sim = sim
+        self.quiet = quiet
+        self.last_log = time.perf_counter()
+        self.reset()
+
+    def reset(self) -> None:
+        self.timers = dict.fromkeys(TIMERS, 0.0)
+        self.counters = dict.fromkeys(COUNTERS, 0)
+
+    def add_time(self, name: str, seconds: float) -> None:
+        self.timers[name] += seconds
+
+    def count(self, name: str, k: int = 1) -> None:
+        self.counters[name] += k
+
+    def progress(self, loop_start: float) -> None:
+        now = time.perf_counter()
+        if self.quiet or now - self.last_log < LOG_EVERY:
+            return
+        self.last_log = now
+        sim = self.sim
+        elapsed = now - loop_start
+        rate = sim.step_no / elapsed if elapsed > 0 else 0.0
+        end = sim.case.time.end
+        eta = (end - sim.t) / (sim.t / elapsed) if sim.t > 0 else math.inf
+        print(f"[parsph] t = {sim.t:.4g}/{end:.4g} s  step {sim.step_no}  dt = {sim.dt:.3g} s  "
+              f"{rate:.1f} steps/s  ETA {eta:.0f} s", flush=True)
+
+    def summary(self, loop_s: float, compile_s: float, n_snap: int, error) -> dict:
+        """The run's figures; counts are global, times are the slowest rank's."""
+        sim, comm = self.sim, self.sim.comm
+        own = sim.ps.owned()
+        n_fluid = comm.allreduce(own.count(FLUID))
+        n_boundary = comm.allreduce(own.count(BOUNDARY))
+        steps = sim.step_no
+        t = self.timers
+        # "integration" was timed around whole steps: take out what was timed inside it
+        split = dict(t, integration=max(t["integration"] - t["forces"] - t["halo"], 0.0))
+        split = {k: comm.allreduce(v, op="max") for k, v in split.items()}
+        c = self.counters
+        forces = c["all"] + c["forces"]
+        return {"case": sim.case.name, "ranks": comm.size, "n_fluid": n_fluid,
+                "n_boundary": n_boundary, "n_steps": steps, "end_time": sim.t,
+                "loop_seconds": comm.allreduce(loop_s, op="max"),
+                "compile_seconds": comm.allreduce(compile_s, op="max"),
+                "particle_steps_per_second": (n_fluid + n_boundary) * steps / loop_s if loop_s > 0 else 0.0,
+                "force_evaluations_per_step": forces / steps if steps else 0.0,
+                "passes_per_step": {k: c[k] / steps for k in ("all", "density", "forces")
+                                    if c[k]} if steps else {},
+                "rebuilds": c["rebuilds"], "migrated": comm.allreduce(c["migrated"]),
+                "rebalances": c["rebalances"], "time_split_seconds": split,
+                "snapshots": n_snap, "h": sim.const.h, "c0": sim.const.c0,
+                "output": str(sim.output), "error": error}
+
+    def print_summary(self, s: dict) -> None:
+        if self.quiet:
+            return
+        ranks = f" on {s['ranks']} ranks" if s["ranks"] > 1 else ""
+        print(f"[parsph] {s['case']}: {s['n_fluid']} fluid + {s['n_boundary']} boundary particles"
+              f"{ranks}, {s['n_steps']} steps to t = {s['end_time']:.4g} s in "
+              f"{s['loop_seconds']:.1f} s (+{s['compile_seconds']:.1f} s compile), "
+              f"{s['particle_steps_per_second']:.3g} particle-steps/s", file=sys.stdout)
+        print(f"[parsph] output: {s['output']}", file=sys.stdout)
