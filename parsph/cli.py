@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import traceback
 
 from .config import CaseError, load_case
 
@@ -52,11 +53,18 @@ def main(argv=None) -> int:
             check(case)
             return 0
         from .simulation import RunError, Simulation
+        sim = Simulation(case, output=args.output, quiet=args.quiet)
         try:
-            Simulation(case, output=args.output, quiet=args.quiet).run()
+            sim.run()
         except RunError as exc:
-            print(f"parsph: run stopped: {exc}", file=sys.stderr)
+            if sim.comm.rank == 0:
+                print(f"parsph: run stopped: {exc}", file=sys.stderr)
             return 3
+        except Exception:                 # a bug on one rank: do not leave the others waiting
+            if sim.comm.size > 1:
+                traceback.print_exc()
+                sim.comm.abort(1)
+            raise
     except CaseError as exc:
         print(f"parsph: error: {exc}", file=sys.stderr)
         return 2

@@ -91,7 +91,8 @@ class ParticleSet:
         new = {}
         for name, arr in self.fields.items():
             out = np.empty_like(arr)
-            _take_rows(arr.reshape(len(arr), -1), order, out.reshape(len(arr), -1))
+            width = int(np.prod(arr.shape[1:]))
+            _take_rows(arr.reshape(len(arr), width), order, out.reshape(len(arr), width))
             new[name] = out
         self._replace_all(new)
 

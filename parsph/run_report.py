@@ -57,7 +57,8 @@ class RunReport:
         split = {k: comm.allreduce(v, op="max") for k, v in split.items()}
         c = self.counters
         forces = c["all"] + c["forces"]
-        return {"case": sim.case.name, "ranks": comm.size, "n_fluid": n_fluid,
+        return {"case": sim.case.name, "ranks": comm.size,
+                "particles_per_rank": comm.allgather(sim.ps.n_local), "n_fluid": n_fluid,
                 "n_boundary": n_boundary, "n_steps": steps, "end_time": sim.t,
                 "loop_seconds": comm.allreduce(loop_s, op="max"),
                 "compile_seconds": comm.allreduce(compile_s, op="max"),

@@ -38,6 +38,9 @@ class SerialComm:
     def barrier(self):
         pass
 
+    def abort(self, code: int) -> None:
+        raise SystemExit(code)
+
 
 class MPIComm:
     """mpi4py's COMM_WORLD with reductions named by string ('sum', 'max', 'min')."""
@@ -88,6 +91,10 @@ class MPIComm:
 
     def barrier(self):
         self.comm.Barrier()
+
+    def abort(self, code: int) -> None:
+        """End every rank now (one rank failed; the others would wait in a collective)."""
+        self.comm.Abort(code)
 
 
 def launched_by_mpi() -> bool:
