@@ -14,14 +14,16 @@ install: $(STAMP)
 $(STAMP): tools/install.sh pyproject.toml
 	bash tools/install.sh
 
+RANKS   ?= 2
+
 run: $(STAMP)
-	$(PY) -m parsph $(CASE)
+	NUMBA_NUM_THREADS=1 mpirun -n $(RANKS) $(PY) -m parsph $(CASE)
 
 test: $(STAMP)
-	$(PY) -m pytest -q tests
+	NUMBA_NUM_THREADS=1 $(PY) -m pytest -q tests
 
 test-long: $(STAMP)
-	$(PY) -m pytest -q --long tests
+	NUMBA_NUM_THREADS=1 $(PY) -m pytest -q --long tests
 
 bench: $(STAMP)
 	$(PY) tools/bench.py

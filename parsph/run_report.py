@@ -58,7 +58,8 @@ class RunReport:
         c = self.counters
         forces = c["all"] + c["forces"]
         return {"case": sim.case.name, "ranks": comm.size,
-                "particles_per_rank": comm.allgather(sim.ps.n_local), "n_fluid": n_fluid,
+                "particles_per_rank": comm.allgather(sim.ps.n_local),
+                "ghosts_per_rank": comm.allgather(sim.ps.n - sim.ps.n_local), "n_fluid": n_fluid,
                 "n_boundary": n_boundary, "n_steps": steps, "end_time": sim.t,
                 "loop_seconds": comm.allreduce(loop_s, op="max"),
                 "compile_seconds": comm.allreduce(compile_s, op="max"),
@@ -68,6 +69,7 @@ class RunReport:
                                     if c[k]} if steps else {},
                 "rebuilds": c["rebuilds"], "migrated": comm.allreduce(c["migrated"]),
                 "rebalances": c["rebalances"], "time_split_seconds": split,
+                "forces_seconds_per_rank": comm.allgather(t["forces"]),
                 "snapshots": n_snap, "h": sim.const.h, "c0": sim.const.c0,
                 "output": str(sim.output), "error": error}
 

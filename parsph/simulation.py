@@ -21,7 +21,7 @@ from .io.tables import GaugeWriter, write_json
 from .kernels import get_kernel
 from .neighbours import build_grid, max_displacement
 from .parallel.comm import get_comm
-from .parallel.decomp import BOUNDARY_COST, Slabs, imbalance
+from .parallel.decomp import BOUNDARY_COST, Slabs, imbalance, measured_costs
 from .parallel.halo import HaloPlan, migrate
 from .particles import BOUNDARY, FLUID
 from .physics.eos import build_tait
@@ -32,6 +32,7 @@ from .run_report import RunReport
 from .setup import build_particles
 
 GHOST_FIELDS = ("x", "v", "rho")     # what changes between rebuilds and the passes read of j
+BALANCE_STEPS = 50                   # least steps between two load-balance checks
 
 
 class RunError(RuntimeError):
@@ -77,6 +78,7 @@ class Simulation:
         self.dt = math.nan
         self.min_dt = 1e-6 * c.h / c.c0     # dt below this is a collapse
         self.last_snapshot_step = -1
+        self.balanced_at, self.forces_at_balance = 0, 0.0
 
     # --- decomposition -------------------------------------------------------------------------
     def _initial_slabs(self, ps) -> Slabs:
@@ -92,16 +94,25 @@ class Simulation:
         return np.where(ps.kind == BOUNDARY, BOUNDARY_COST, 1.0)
 
     def _rebalance(self) -> bool:
-        """New slab edges when the cost imbalance exceeds the case's threshold."""
+        """New slab edges when the ranks' measured pass times differ by more than the threshold.
+
+        Checked at rebuilds at least `BALANCE_STEPS` steps apart, so each time is well measured.
+        """
         par, ps = self.case.parallel, self.ps
-        if self.comm.size == 1 or not par.balance:
+        if self.comm.size == 1 or not par.balance or \
+                self.step_no - self.balanced_at < BALANCE_STEPS:
             return False
-        if imbalance(self.comm.allgather(float(self._costs(ps).sum()))) <= par.imbalance:
+        seconds = self.report.timers["forces"] - self.forces_at_balance
+        times = self.comm.allgather(seconds)
+        self.balanced_at, self.forces_at_balance = self.step_no, self.report.timers["forces"]
+        if imbalance(times) <= par.imbalance:
             return False
         axis = self.slabs.axis
+        model = self._costs(ps)
+        costs = measured_costs(model, seconds, float(model.sum()))
         coords = np.concatenate(self.comm.allgather(ps.x[:, axis]))
-        costs = np.concatenate(self.comm.allgather(self._costs(ps)))
-        self.slabs = Slabs.balanced(axis, coords, costs, self.comm.size)
+        self.slabs = Slabs.balanced(axis, coords, np.concatenate(self.comm.allgather(costs)),
+                                    self.comm.size)
         return True
 
     def rebuild(self) -> None:

@@ -1,16 +1,18 @@
 """Slab decomposition along one axis: rank r owns the particles with edges[r] <= x_axis < edges[r+1].
 
-Edges are placed at quantiles of a per-particle cost (fluid particles cost 1, boundary particles
-`BOUNDARY_COST`, the share of the pair loop they take: boundary-boundary pairs are skipped), so
-that every rank gets about the same work, and are moved when the measured imbalance
-max(cost) / mean(cost) - 1 exceeds the case's threshold.  The outer edges are -inf and +inf, so
+Edges are placed at quantiles of a per-particle cost, so that every rank gets about the same
+work.  At the start the cost is a model: fluid particles cost 1, boundary particles
+`BOUNDARY_COST` (boundary-boundary pairs are skipped; measured on the dam break, a boundary
+particle next to fluid takes 0.75 of a fluid particle's time in the pair loop, an isolated one
+0.52).  Later the ranks' measured pass times replace the model (`measured_costs`), and the edges
+move when the imbalance max / mean - 1 of those times exceeds the case's threshold.  The outer edges are -inf and +inf, so
 every position has an owner; a slab may be empty.
 """
 from __future__ import annotations
 
 import numpy as np
 
-BOUNDARY_COST = 0.5
+BOUNDARY_COST = 0.7
 
 
 class Slabs:
@@ -58,3 +60,8 @@ def imbalance(costs_per_rank) -> float:
     costs = np.asarray(costs_per_rank, dtype=float)
     mean = costs.mean()
     return float(costs.max() / mean - 1.0) if mean > 0 else 0.0
+
+
+def measured_costs(model_costs: np.ndarray, seconds: float, model_total: float) -> np.ndarray:
+    """Per-particle costs that add up to this rank's measured time, shared as the model says."""
+    return model_costs * (seconds / model_total) if model_total > 0 else model_costs
