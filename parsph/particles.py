@@ -43,11 +43,12 @@ class ParticleSet:
         self.fields[name] = array
         setattr(self, name, array)
 
-    def _replace_all(self, fields: dict) -> None:
-        """Swap in a whole new set of arrays (re-ordered, filtered or extended rows)."""
-        self.fields = fields
-        for name, arr in fields.items():
-            setattr(self, name, arr)
+    def _map_fields(self, fn) -> None:
+        """Replace every field by fn(field), one at a time (at most one spare array alive)."""
+        for name in list(self.fields):
+            new = fn(self.fields[name], name)
+            self.fields[name] = new
+            setattr(self, name, new)
 
     @property
     def n(self) -> int:
@@ -64,7 +65,7 @@ class ParticleSet:
     def drop_ghosts(self) -> None:
         """Keep the owned rows [0, n_local) only."""
         if self.n_local < self.n:
-            self._replace_all({k: a[:self.n_local].copy() for k, a in self.fields.items()})
+            self._map_fields(lambda arr, _name: arr[:self.n_local].copy())
 
     def take(self, rows: np.ndarray) -> dict:
         """Copies of every field at ``rows`` (to send a particle's whole state elsewhere)."""
@@ -73,28 +74,28 @@ class ParticleSet:
     def append(self, block: dict) -> None:
         """Add rows given as {field: array}; fields missing from ``block`` get zeros."""
         count = len(next(iter(block.values()))) if block else 0
-        new = {}
-        for name, arr in self.fields.items():
+
+        def extend(arr, name):
             extra = block.get(name)
             if extra is None:
                 extra = np.zeros((count,) + arr.shape[1:], dtype=arr.dtype)
-            new[name] = np.concatenate([arr, extra.astype(arr.dtype, copy=False)])
-        self._replace_all(new)
+            return np.concatenate([arr, extra.astype(arr.dtype, copy=False)])
+        self._map_fields(extend)
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep only the rows where ``mask`` is true (no ghosts may be present)."""
-        self._replace_all({k: a[mask] for k, a in self.fields.items()})
+        if not mask.all():
+            self._map_fields(lambda arr, _name: arr[mask])
         self.n_local = self.n
 
     def permute(self, order: np.ndarray) -> None:
         """Re-order every field by ``order`` (new row k = old row order[k])."""
-        new = {}
-        for name, arr in self.fields.items():
+        def reorder(arr, _name):
             out = np.empty_like(arr)
             width = int(np.prod(arr.shape[1:]))
             _take_rows(arr.reshape(len(arr), width), order, out.reshape(len(arr), width))
-            new[name] = out
-        self._replace_all(new)
+            return out
+        self._map_fields(reorder)
 
     def sorted_by_id(self, name: str) -> np.ndarray:
         """Owned rows of field ``name`` ordered by particle id (the order of output files)."""

@@ -85,6 +85,8 @@ class Simulation:
         c, par = self.const, self.case.parallel
         extent = np.asarray(c.domain_max) - np.asarray(c.domain_min)
         axis = par.axis if par.axis is not None else int(np.argmax(extent))
+        if self.comm.size == 1:
+            return Slabs(axis, [-np.inf, np.inf])
         if not par.balance:
             return Slabs.uniform(axis, c.domain_min[axis], c.domain_max[axis], self.comm.size)
         return Slabs.balanced(axis, ps.x[:, axis], self._costs(ps), self.comm.size)
@@ -189,9 +191,7 @@ class Simulation:
     # --- stepping --------------------------------------------------------------------------------
     def step(self) -> None:
         c, tcase = self.const, self.case.time
-        own = self.ps.owned()
-        local_dt = time_step(own, c.h, tcase.cfl, c.dim, self.visc_alpha) if own.n else math.inf
-        dt = tcase.dt or self.comm.allreduce(local_dt, op="min")
+        dt = tcase.dt or self.comm.allreduce(self._local_dt(), op="min")
         dt = min(dt, tcase.end - self.t) if tcase.end > self.t else dt
         if not dt >= self.min_dt:
             raise RunError(f"time step collapsed: dt = {dt:.3g} s < {self.min_dt:.3g} s at step "
@@ -207,6 +207,11 @@ class Simulation:
             self.reinitialise_density()
         self.report.add_time("integration", time.perf_counter() - t0)
         self.check()
+
+    def _local_dt(self) -> float:
+        """This rank's CFL step (its views of the rows die here, before any re-ordering)."""
+        own, c = self.ps.owned(), self.const
+        return time_step(own, c.h, self.case.time.cfl, c.dim, self.visc_alpha) if own.n else math.inf
 
     def check(self) -> None:
         """Stop on NaN/inf or a particle outside the domain, naming the particle (all ranks)."""
@@ -233,6 +238,7 @@ class Simulation:
         """Every gauge, from sums (or maxima) over each rank's owned particles."""
         from . import gauges as g
         own, c, out = self.ps.owned(), self.const, {}
+        self.tait(own.rho, own.p, own.cs)          # pressure of the current density
         for gauge in self.case.gauges:
             name = gauge["name"]
             if gauge["type"] == "front":
@@ -292,8 +298,6 @@ class Simulation:
                     n_snap += 1
                     next_snap = n_snap * interval
                 if case.gauges and self.t >= next_gauge - 1e-12:
-                    own = self.ps.owned()
-                    self.tait(own.rho, own.p, own.cs)
                     values = self.gauge_values()
                     if root:
                         writer.write(self.t, values)
