@@ -166,20 +166,7 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
             a[j, 2] += s_j * dx2
         return -s_i * dx0, -s_i * dx1, -s_i * dx2, drho_i, phi_abs
 
-    @nb.njit(inline="always")
-    def sweep(i, j0, j1, bi, x, v, rho, m, p, cs, kind, a, drhodt, phimax):
-        """Pairs (i, j) for j in [j0, j1): j updated in place, i's sums returned."""
-        a0 = a1 = a2 = drho = phi = 0.0
-        for j in range(j0, j1):
-            if bi and kind[j] == BOUNDARY:
-                continue
-            t0, t1, t2, t3, t4 = pair(i, j, x, v, rho, m, p, cs, a, drhodt, phimax)
-            a0 += t0
-            a1 += t1
-            a2 += t2
-            drho += t3
-            phi = max(phi, t4)
-        return a0, a1, a2, drho, phi
+    n_ranges = 2 + 2 * stencil.shape[0]     # own cell (active, passive), then 2 per neighbour
 
     @nb.njit(error_model="numpy")
     def force_pass(x, v, rho, m, p, cs, kind, origin, shape, cell_start, gravity, a, drhodt,
@@ -199,28 +186,35 @@ def build_force_pass(dim: int, kernel_name: str, h: float, momentum: str, contin
                         for i in range(cell_start[block, c], cell_start[block, c + 1]):
                             bi = kind[i] == BOUNDARY
                             a0 = a1 = a2 = drho = phi = 0.0
-                            if block == 0:      # own cell: later active rows, all passive rows
-                                t = sweep(i, i + 1, cell_start[0, c + 1], bi, x, v, rho, m, p,
-                                          cs, kind, a, drhodt, phimax)
-                                u = sweep(i, cell_start[1, c], cell_start[1, c + 1], bi, x, v,
-                                          rho, m, p, cs, kind, a, drhodt, phimax)
-                                a0, a1, a2 = t[0] + u[0], t[1] + u[1], t[2] + u[2]
-                                drho, phi = t[3] + u[3], max(t[4], u[4])
-                            for s in range(stencil.shape[0]):
-                                ox = cx + stencil[s, 0]
-                                oy = cy + stencil[s, 1]
-                                oz = cz + stencil[s, 2]
-                                if ox < 0 or ox >= nx or oy < 0 or oy >= ny or oz < 0 or oz >= nz:
-                                    continue
-                                o = ox + nx * (oy + ny * oz)
-                                for jb in range(2 - block):   # passive i: active j only
-                                    t = sweep(i, cell_start[jb, o], cell_start[jb, o + 1], bi, x,
-                                              v, rho, m, p, cs, kind, a, drhodt, phimax)
-                                    a0 += t[0]
-                                    a1 += t[1]
-                                    a2 += t[2]
-                                    drho += t[3]
-                                    phi = max(phi, t[4])
+                            # j ranges: own cell active rows after i and all passive rows (for an
+                            # active i only), then both blocks of the half-stencil cells (only
+                            # the active block for a passive i: ghost-ghost pairs are skipped)
+                            for k in range(0 if block == 0 else 2, n_ranges):
+                                if k == 0:
+                                    j0, j1 = i + 1, cell_start[0, c + 1]
+                                elif k == 1:
+                                    j0, j1 = cell_start[1, c], cell_start[1, c + 1]
+                                else:
+                                    s, jb = (k - 2) // 2, (k - 2) % 2
+                                    if block == 1 and jb == 1:
+                                        continue
+                                    ox = cx + stencil[s, 0]
+                                    oy = cy + stencil[s, 1]
+                                    oz = cz + stencil[s, 2]
+                                    if ox < 0 or ox >= nx or oy < 0 or oy >= ny or oz < 0 or oz >= nz:
+                                        continue
+                                    o = ox + nx * (oy + ny * oz)
+                                    j0, j1 = cell_start[jb, o], cell_start[jb, o + 1]
+                                for j in range(j0, j1):
+                                    if bi and kind[j] == BOUNDARY:
+                                        continue
+                                    t0, t1, t2, t3, t4 = pair(i, j, x, v, rho, m, p, cs, a,
+                                                              drhodt, phimax)
+                                    a0 += t0
+                                    a1 += t1
+                                    a2 += t2
+                                    drho += t3
+                                    phi = max(phi, t4)
                             if block == 1:
                                 continue
                             if with_momentum:
