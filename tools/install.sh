@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# Installs parsph's system packages (Debian's Open MPI and parallel HDF5) and a .venv in the
-# repo root with h5py built against parallel HDF5. Each step is skipped when already done.
+# Installs parsph's system packages (Debian's Open MPI and parallel HDF5, plus the compiler,
+# Python headers and venv module that a bare Debian 12 lacks) and a .venv in the repo root with
+# h5py built against parallel HDF5. Each step is skipped when already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 need_apt=0
-for pkg in openmpi-bin libopenmpi-dev libhdf5-openmpi-dev pkg-config; do
+PACKAGES="openmpi-bin libopenmpi-dev libhdf5-openmpi-dev pkg-config build-essential python3-dev python3-venv"
+for pkg in $PACKAGES; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need_apt=1
 done
 if [ "$need_apt" = 1 ]; then
     echo "[install] apt-get: Open MPI and parallel HDF5"
     SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
     $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq \
-        openmpi-bin libopenmpi-dev libhdf5-openmpi-dev pkg-config >/dev/null
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $PACKAGES >/dev/null
 fi
 PY=${PYTHON:-python3}
 [ -x .venv/bin/python ] || { echo "[install] creating .venv"; "$PY" -m venv .venv; }
