@@ -23,7 +23,7 @@ from .neighbours import build_grid, max_displacement
 from .parallel.comm import get_comm
 from .parallel.decomp import BOUNDARY_COST, Slabs, imbalance, measured_costs
 from .parallel.halo import HaloPlan, migrate
-from .particles import BOUNDARY, FLUID
+from .particles import BOUNDARY
 from .physics.eos import build_tait
 from .physics.forces import build_force_pass
 from .physics.reinit import build_reinit
@@ -190,7 +190,7 @@ class Simulation:
 
     # --- stepping --------------------------------------------------------------------------------
     def step(self) -> None:
-        c, tcase = self.const, self.case.time
+        tcase = self.case.time
         dt = tcase.dt or self.comm.allreduce(self._local_dt(), op="min")
         dt = min(dt, tcase.end - self.t) if tcase.end > self.t else dt
         if not dt >= self.min_dt:
