@@ -18,6 +18,22 @@ from ..conftest import ROOT
 H = 0.5
 
 
+def assert_stays_at_rest(case, out, y_gauge, depth):
+    """Run the case; spurious speed < 1% of sqrt(g H), bed pressure within 3% of
+    rho0 g (H - y), and no fluid particle below the floor at the end or in any snapshot."""
+    sim = parsph.Simulation(case, output=out, quiet=True)
+    sim.run()
+    m = still_water_metrics(sim, out / "gauges" / "bed_pressure.csv", y_gauge, depth)
+    assert m["speed_ratio"] < 0.01, m
+    assert m["pressure_error"] < 0.03, m
+    assert m["lowest_fluid"] > 0.0, m
+    snapshots = sorted(out.glob("snap_0*.h5"))
+    assert len(snapshots) >= 2
+    for path in snapshots:
+        data, _ = read_snapshot(path)
+        assert data["position"][data["kind"] == FLUID, -1].min() > 0.0, path.name
+
+
 @pytest.mark.parametrize("integrator", ["predictor_corrector", "verlet"])
 @pytest.mark.parametrize("layout", ["lattice", "staggered"])
 def test_water_stays_at_rest(tmp_path, layout, integrator):
@@ -28,15 +44,7 @@ def test_water_stays_at_rest(tmp_path, layout, integrator):
         f"particles.dp={dp}", f"time.end={end}", f"time.integrator={integrator}",
         f"physics.boundary.layout={layout}", f"output.interval={end / 4}",
         f"gauges[0].position=[0.5, {y_gauge}]"])
-    sim = parsph.Simulation(case, output=tmp_path, quiet=True)
-    sim.run()
-    m = still_water_metrics(sim, tmp_path / "gauges" / "bed_pressure.csv", y_gauge, H)
-    assert m["speed_ratio"] < 0.01, m
-    assert m["pressure_error"] < 0.03, m
-    assert m["lowest_fluid"] > 0.0, m
-    for k in range(5):          # every snapshot: no fluid particle below the floor
-        data, _ = read_snapshot(tmp_path / f"snap_{k:05d}.h5")
-        assert data["position"][data["kind"] == FLUID, 1].min() > 0.0
+    assert_stays_at_rest(case, tmp_path, y_gauge, H)
 
 
 @pytest.mark.parametrize("periods", [5, pytest.param(20, marks=pytest.mark.long)])
@@ -47,9 +55,4 @@ def test_water_stays_at_rest_3d(tmp_path, periods):
     end = periods * math.sqrt(depth / 9.81)
     case = parsph.load_case(ROOT / "cases" / "hydrostatic_3d.yaml",
                             [f"time.end={end}", f"output.interval={end}"])
-    sim = parsph.Simulation(case, output=tmp_path, quiet=True)
-    sim.run()
-    m = still_water_metrics(sim, tmp_path / "gauges" / "bed_pressure.csv", dp, depth)
-    assert m["speed_ratio"] < 0.01, m
-    assert m["pressure_error"] < 0.03, m
-    assert m["lowest_fluid"] > 0.0, m
+    assert_stays_at_rest(case, tmp_path, dp, depth)
