@@ -1,7 +1,9 @@
-"""Command line: ``parsph CASE.yaml [--output DIR] [--set KEY=VALUE ...]`` and ``parsph check``.
+"""Command line: ``parsph CASE.yaml [--output DIR] [--restart DIR] [--set KEY=VALUE ...]``,
+``parsph check CASE.yaml``, ``parsph info FILE|DIR`` and ``parsph export RUN_DIR``.
 
 Bad input (a case error) prints one line ``parsph: error: ...`` and exits with code 2; a run that
-goes wrong prints its diagnosis and exits with code 3, keeping every snapshot already written.
+goes wrong prints its diagnosis and exits with code 3, keeping every snapshot already written; a
+run stopped by a signal writes a checkpoint and exits with code 4.
 """
 from __future__ import annotations
 
@@ -11,18 +13,31 @@ import traceback
 
 from .config import CaseError, load_case
 
-COMMANDS = ("run", "check")
+COMMANDS = ("run", "check", "info", "export")
+EXIT_CASE_ERROR, EXIT_RUN_ERROR, EXIT_INTERRUPTED = 2, 3, 4
+DESCRIPTIONS = {"run": "Run an SPH case.", "check": "Validate a case and print what would run.",
+                "info": "Print what a snapshot or checkpoint file (or a run folder) holds.",
+                "export": "Convert a run's snapshots to VTU files (and a .pvd series) for ParaView."}
 
 
 def _parser(command: str) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog=f"parsph {command}" if command != "run" else "parsph",
-                                description="Run an SPH case." if command == "run"
-                                else "Validate a case and print what would run.")
+                                description=DESCRIPTIONS[command])
+    if command == "info":
+        p.add_argument("path", help="snapshot or checkpoint (.h5), or a run folder")
+        return p
+    if command == "export":
+        p.add_argument("run_dir", help="run folder with snap_*.h5")
+        p.add_argument("--format", default="vtu", choices=("vtu",), help="output format")
+        p.add_argument("--output", "-o", help="folder for the files (default: RUN_DIR/vtu)")
+        return p
     p.add_argument("case", help="case file (YAML)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a case key by its dotted path, e.g. --set time.end=0.1")
     if command == "run":
         p.add_argument("--output", "-o", help="run folder (default: runs/NAME)")
+        p.add_argument("--restart", metavar="RUN_DIR",
+                       help="continue the run in RUN_DIR from its newest checkpoint")
         p.add_argument("--quiet", "-q", action="store_true", help="no progress lines")
     return p
 
@@ -48,24 +63,57 @@ def main(argv=None) -> int:
     command = argv.pop(0) if argv and argv[0] in COMMANDS else "run"
     args = _parser(command).parse_args(argv)
     try:
+        if command in ("info", "export"):
+            return _inspect(command, args)
         case = load_case(args.case, args.set)
         if command == "check":
             check(case)
             return 0
-        from .simulation import RunError, Simulation
-        sim = Simulation(case, output=args.output, quiet=args.quiet)
-        try:
-            sim.run()
-        except RunError as exc:
-            if sim.comm.rank == 0:
-                print(f"parsph: run stopped: {exc}", file=sys.stderr)
-            return 3
-        except Exception:                 # a bug on one rank: do not leave the others waiting
-            if sim.comm.size > 1:
-                traceback.print_exc()
-                sim.comm.abort(1)
-            raise
+        return _run(case, args)
     except CaseError as exc:
         print(f"parsph: error: {exc}", file=sys.stderr)
-        return 2
+        return EXIT_CASE_ERROR
+
+
+def _inspect(command: str, args) -> int:
+    from .io.export import export_vtu, info
+    try:
+        if command == "info":
+            print(info(args.path))
+        else:
+            files = export_vtu(args.run_dir, args.output)
+            print(f"parsph: wrote {len(files)} files to {files[-1].parent}" if files else
+                  "parsph: no snapshots to export")
+    except (FileNotFoundError, OSError, KeyError) as exc:
+        print(f"parsph: error: {exc}", file=sys.stderr)
+        return EXIT_CASE_ERROR
+    return 0
+
+
+def _run(case, args) -> int:
+    from .driver import Interrupted
+    from .simulation import RunError, Simulation
+    if args.restart and args.output:
+        raise CaseError(f"--output = {args.output}: not allowed with --restart (the run "
+                        f"continues in its own folder {args.restart})")
+    sim = Simulation(case, output=args.output or args.restart, quiet=args.quiet)
+    try:
+        sim.run(restart=args.restart)
+    except FileNotFoundError as exc:
+        if sim.comm.rank == 0:
+            print(f"parsph: error: --restart {args.restart}: {exc}", file=sys.stderr)
+        return EXIT_CASE_ERROR
+    except RunError as exc:
+        if sim.comm.rank == 0:
+            print(f"parsph: run stopped: {exc}", file=sys.stderr)
+        return EXIT_RUN_ERROR
+    except Interrupted as exc:
+        if sim.comm.rank == 0:
+            print(f"parsph: {exc}", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except Exception:                 # a bug on one rank: do not leave the others waiting
+        if sim.comm.size > 1:
+            traceback.print_exc()
+            sim.comm.abort(1)
+        raise
     return 0

@@ -4,9 +4,13 @@
 ``water_level``: free-surface elevation at a horizontal position: the highest point of the
 vertical line where the kernel-weighted fluid volume fraction sum_j (m_j/rho_j) W reaches 1/2
 (the convention of DualSPHysics' GaugeSWL).  ``pressure``: SPH interpolation of p at a point
-with Shepard normalisation (eqs. 41 and 57) over fluid particles.  Each gauge is computed
-from sums (or a maximum) over particles, so the values from disjoint sets of particles combine
-exactly: the run loop adds them over ranks.
+with Shepard normalisation (eqs. 41 and 57) over fluid particles.
+
+A gauge is evaluated in two halves, so that one rank can do it for all (the design: gauges on
+rank 0).  `nearby` picks, on each rank, the fluid particles that can reach the gauge (within
+the kernel support of its point or line; for a front, each rank's foremost particle); the run
+sends those to rank 0, which sorts them by id and calls `evaluate`.  Sorted by id, the
+particles are summed in the same order on any number of ranks.
 """
 from __future__ import annotations
 
@@ -14,43 +18,57 @@ import numpy as np
 
 from .particles import FLUID
 
-
-def front(ps, axis: int = 0) -> float:
-    """Foremost fluid coordinate (-inf without fluid, so a maximum over ranks is right)."""
-    x = ps.x[ps.kind == FLUID, axis]
-    return float(x.max()) if len(x) else -np.inf
+SENT_FIELDS = ("id", "x", "m", "rho", "p")      # what a rank sends rank 0 of each particle
 
 
-def shepard_sums(points, ps, name: str, kernel, h: float):
-    """Numerator and denominator of the Shepard-normalised SPH interpolation (eq. 57 with
-    dv = m/rho) of field ``name`` over fluid particles at ``points`` (k, dim).  Sums, so that
-    partial sums over disjoint sets of particles (ranks) add up."""
-    fluid = ps.kind == FLUID
-    x = ps.x[fluid]
-    vol = ps.m[fluid] / ps.rho[fluid]
-    values = ps.fields[name][fluid]
-    pts = np.atleast_2d(points)
-    num, den = np.zeros(len(pts)), np.zeros(len(pts))
-    reach = kernel.support * h
-    for k, s in enumerate(pts):
-        near = np.all(np.abs(x - s) < reach, axis=1)
-        r = np.linalg.norm(x[near] - s, axis=1)
-        w = kernel.value(r, h, ps.dim) * vol[near]
-        num[k], den[k] = np.dot(w, values[near]), w.sum()
-    return num, den
+def nearby(gauge: dict, own, p: np.ndarray, reach: float) -> dict:
+    """This rank's fluid particles that the gauge needs: {field: rows} of `SENT_FIELDS`.
+
+    ``own`` holds the owned rows, ``p`` their pressure, ``reach`` the kernel support (m).
+    """
+    fluid = own.kind == FLUID
+    x = own.x
+    if gauge["type"] == "front":
+        pick = np.zeros(len(x), bool)
+        if fluid.any():
+            pick[np.flatnonzero(fluid)[np.argmax(x[fluid, gauge["axis"]])]] = True
+    elif gauge["type"] == "water_level":
+        horizontal = np.asarray(gauge["position"], float)
+        pick = fluid & np.all(np.abs(x[:, :-1] - horizontal) < reach, axis=1)
+    else:
+        pick = fluid & np.all(np.abs(x - np.asarray(gauge["position"], float)) < reach, axis=1)
+    rows = {"id": own.id, "x": x, "m": own.m, "rho": own.rho, "p": p}
+    return {name: rows[name][pick] for name in SENT_FIELDS}
 
 
-def volume_fraction(points, ps, kernel, h: float):
-    """sum_j (m_j/rho_j) W(s - x_j) over fluid particles at each point (eq. 40's sum)."""
-    fluid = ps.kind == FLUID
-    x = ps.x[fluid]
-    vol = ps.m[fluid] / ps.rho[fluid]
-    reach = kernel.support * h
-    pts = np.atleast_2d(points)
-    near = np.all((x >= pts.min(axis=0) - reach) & (x <= pts.max(axis=0) + reach), axis=1)
-    xn, vn = x[near], vol[near]
-    r = np.linalg.norm(pts[:, None, :] - xn[None, :, :], axis=2)
-    return (kernel.value(r, h, ps.dim) * vn[None, :]).sum(axis=1)
+def merge(parts: list[dict]) -> dict:
+    """The ranks' `nearby` rows as one set, ordered by particle id."""
+    rows = {name: np.concatenate([part[name] for part in parts]) for name in SENT_FIELDS}
+    order = np.argsort(rows["id"], kind="stable")
+    return {name: values[order] for name, values in rows.items()}
+
+
+def evaluate(gauge: dict, near: dict, kernel, h: float, dim: int, bottom: float, top: float,
+             dp: float) -> float:
+    """The gauge's value from the merged nearby particles (NaN where it sees no fluid)."""
+    if gauge["type"] == "front":
+        return float(near["x"][:, gauge["axis"]].max()) if len(near["id"]) else -np.inf
+    vol = near["m"] / near["rho"]
+    if gauge["type"] == "water_level":
+        heights = level_heights(bottom, top, dp)
+        fraction = volume_fraction(level_points(gauge["position"], heights, dim), near["x"], vol,
+                                   kernel, h)
+        return level_from_fraction(heights, fraction)
+    w = kernel.value(np.linalg.norm(near["x"] - np.asarray(gauge["position"], float), axis=1),
+                     h, dim) * vol
+    den = w.sum()
+    return float(np.dot(w, near["p"]) / den) if den > 0 else float("nan")
+
+
+def volume_fraction(points, x, vol, kernel, h: float):
+    """sum_j V_j W(s - x_j) at each point s (eq. 40's sum with V_j = m_j/rho_j)."""
+    r = np.linalg.norm(np.atleast_2d(points)[:, None, :] - x[None, :, :], axis=2)
+    return (kernel.value(r, h, x.shape[1]) * vol[None, :]).sum(axis=1)
 
 
 def level_heights(bottom: float, top: float, dp: float) -> np.ndarray:

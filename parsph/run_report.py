@@ -8,7 +8,7 @@ import time
 from .particles import BOUNDARY, FLUID
 
 TIMERS = ("neighbours", "halo", "migration", "forces", "integration", "io")
-COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances")
+COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances", "checkpoints")
 LOG_EVERY = 5.0      # seconds between progress lines
 
 
@@ -19,6 +19,7 @@ class RunReport:
         self.sim = sim
         self.quiet = quiet
         self.last_log = time.perf_counter()
+        self.t_start, self.step_start, self.n_particles, self.bar = 0.0, 0, 0, None
         self.reset()
 
     def reset(self) -> None:
@@ -31,18 +32,44 @@ class RunReport:
     def count(self, name: str, k: int = 1) -> None:
         self.counters[name] += k
 
+    def start(self, restarted: bool) -> None:
+        """Progress from here on: a bar on a terminal, else a plain line every `LOG_EVERY` s."""
+        sim = self.sim
+        self.t_start, self.step_start = sim.t, sim.step_no
+        self.n_particles = sim.comm.allreduce(sim.ps.n_local)
+        self.bar = None
+        if not self.quiet and sys.stderr.isatty():
+            from tqdm import tqdm
+            self.bar = tqdm(total=sim.case.time.end, initial=sim.t, unit="s sim", unit_scale=False,
+                            desc="[parsph] restart" if restarted else "[parsph]", dynamic_ncols=True,
+                            bar_format="{desc} {percentage:3.0f}%|{bar}| t = {n:.4g}/{total:.4g} s "
+                                       "[{elapsed}<{remaining}{postfix}]")
+
     def progress(self, loop_start: float) -> None:
         now = time.perf_counter()
-        if self.quiet or now - self.last_log < LOG_EVERY:
+        if self.quiet or now - self.last_log < (0.5 if self.bar else LOG_EVERY):
             return
         self.last_log = now
         sim = self.sim
         elapsed = now - loop_start
-        rate = sim.step_no / elapsed if elapsed > 0 else 0.0
-        end = sim.case.time.end
-        eta = (end - sim.t) / (sim.t / elapsed) if sim.t > 0 else math.inf
+        steps = sim.step_no - self.step_start
+        rate = steps / elapsed if elapsed > 0 else 0.0
+        end, done = sim.case.time.end, sim.t - self.t_start
+        eta = (end - sim.t) * elapsed / done if done > 0 else math.inf
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"step {sim.step_no}, {rate:.1f} steps/s, "
+                                     f"{rate * self.n_particles:.3g} particle-steps/s", refresh=False)
+            self.bar.update(sim.t - self.bar.n)
+            return
         print(f"[parsph] t = {sim.t:.4g}/{end:.4g} s  step {sim.step_no}  dt = {sim.dt:.3g} s  "
-              f"{rate:.1f} steps/s  ETA {eta:.0f} s", flush=True)
+              f"{rate:.1f} steps/s  {rate * self.n_particles:.3g} particle-steps/s  "
+              f"ETA {eta:.0f} s", flush=True)
+
+    def finish(self) -> None:
+        if self.bar is not None:
+            self.bar.update(self.sim.t - self.bar.n)
+            self.bar.close()
+            self.bar = None
 
     def summary(self, loop_s: float, compile_s: float, n_snap: int, error) -> dict:
         """The run's figures; counts are global, times are the slowest rank's."""
@@ -50,7 +77,7 @@ class RunReport:
         own = sim.ps.owned()
         n_fluid = comm.allreduce(own.count(FLUID))
         n_boundary = comm.allreduce(own.count(BOUNDARY))
-        steps = sim.step_no
+        steps = sim.step_no - self.step_start
         t = self.timers
         # "integration" was timed around whole steps: take out what was timed inside it
         split = dict(t, integration=max(t["integration"] - t["forces"] - t["halo"], 0.0))
@@ -60,7 +87,8 @@ class RunReport:
         return {"case": sim.case.name, "ranks": comm.size,
                 "particles_per_rank": comm.allgather(sim.ps.n_local),
                 "ghosts_per_rank": comm.allgather(sim.ps.n - sim.ps.n_local), "n_fluid": n_fluid,
-                "n_boundary": n_boundary, "n_steps": steps, "end_time": sim.t,
+                "n_boundary": n_boundary, "n_steps": sim.step_no, "steps_this_run": steps,
+                "end_time": sim.t,
                 "loop_seconds": comm.allreduce(loop_s, op="max"),
                 "compile_seconds": comm.allreduce(compile_s, op="max"),
                 "particle_steps_per_second": (n_fluid + n_boundary) * steps / loop_s if loop_s > 0 else 0.0,
@@ -68,7 +96,8 @@ class RunReport:
                 "passes_per_step": {k: c[k] / steps for k in ("all", "density", "forces")
                                     if c[k]} if steps else {},
                 "rebuilds": c["rebuilds"], "migrated": comm.allreduce(c["migrated"]),
-                "rebalances": c["rebalances"], "time_split_seconds": split,
+                "rebalances": c["rebalances"], "checkpoints": c["checkpoints"],
+                "time_split_seconds": split,
                 "forces_seconds_per_rank": comm.allgather(t["forces"]),
                 "snapshots": n_snap, "h": sim.const.h, "c0": sim.const.c0,
                 "output": str(sim.output), "error": error}

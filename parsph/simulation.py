@@ -1,23 +1,25 @@
-"""The run loop: rebuild (migration, halo, cell sort), force evaluation, time step, integration,
-gauges, output, checks.
+"""One rank's simulation: rebuild (migration, halo, cell sort), force evaluation, time step,
+integration, checks, and the state that output and checkpoints read.
 
-This is the only module that calls the physics, `parsph.parallel` and `parsph.io`.  One
-`Simulation` drives one case on one rank; under ``mpirun`` every rank runs its own and they
-meet in the collectives of `parsph.parallel`.  ``Simulation(case).run()`` is the whole run;
-``.compile()`` then ``.step()`` advance it from Python.
+This module and `parsph.driver` (the run loop: output schedule, checkpoints, signals) are the
+only ones that call the physics, `parsph.parallel` and `parsph.io`.  One `Simulation` drives
+one case on one rank; under ``mpirun`` every rank runs its own and they meet in the
+collectives of `parsph.parallel`.  ``Simulation(case).run()`` is the whole run; ``.compile()``
+then ``.step()`` advance it from Python.
 """
 from __future__ import annotations
 
 import math
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
 from . import __version__
+from . import gauges
 from .integrators import INTEGRATORS
-from .io.snapshots import snapshot_path, write_snapshot
-from .io.tables import GaugeWriter, write_json
+from .io.snapshots import write_snapshot
 from .kernels import get_kernel
 from .neighbours import build_grid, max_displacement
 from .parallel.comm import get_comm
@@ -32,6 +34,7 @@ from .run_report import RunReport
 from .setup import build_particles
 
 GHOST_FIELDS = ("x", "v", "rho")     # what changes between rebuilds and the passes read of j
+PASS_OUTPUTS = ("p", "cs", "a", "drhodt", "phimax")   # what a force pass writes of every row
 BALANCE_STEPS = 50                   # least steps between two load-balance checks
 
 
@@ -76,9 +79,10 @@ class Simulation:
         self.t = 0.0
         self.step_no = 0
         self.dt = math.nan
-        self.min_dt = 1e-6 * c.h / c.c0     # dt below this is a collapse
-        self.last_snapshot_step = -1
+        self.min_dt = case.checks.dt_floor * case.time.cfl * c.h / c.c0   # below: a collapse
         self.balanced_at, self.forces_at_balance = 0, 0.0
+        self.stop_request = ""      # set (e.g. by a signal handler) to stop after this step
+        self.stop_agreed = ""       # the request, once every rank has seen it (in `check`)
 
     # --- decomposition -------------------------------------------------------------------------
     def _initial_slabs(self, ps) -> Slabs:
@@ -117,13 +121,13 @@ class Simulation:
                                     self.comm.size)
         return True
 
-    def rebuild(self) -> None:
+    def rebuild(self, balance: bool = True) -> None:
         """Between steps: migrate, rebalance, rebuild the halo, sort both blocks by cell."""
         t0 = time.perf_counter()
         ps = self.ps
         ps.drop_ghosts()
         moved = migrate(ps, self.slabs, self.comm)
-        if self._rebalance():
+        if balance and self._rebalance():
             moved += migrate(ps, self.slabs, self.comm)
             self.report.count("rebalances")
         t1 = time.perf_counter()
@@ -175,27 +179,34 @@ class Simulation:
                                 g.size)
         self.report.add_time("forces", time.perf_counter() - t0)
 
-    def compile(self) -> float:
-        """Set up the halo and compile the numba passes on the real arrays; returns seconds."""
+    def compile(self, keep_rates: bool = False) -> float:
+        """Set up the halo and compile the numba passes on the real arrays; returns seconds.
+
+        The compiling passes leave the rates of the current state in ``a``, ``drhodt``, ...:
+        the first step of a new run starts from them; a restart (``keep_rates``) puts back the
+        checkpoint's, so it continues exactly where the interrupted run was.
+        """
         t0 = time.perf_counter()
-        self.rebuild()
+        self.rebuild(balance=not keep_rates)
+        kept = {name: self.ps.fields[name].copy() for name in PASS_OUTPUTS + ("rho",)}
         for what in self.passes:
             self.evaluate(None, what)
         if self.reinit is not None:
-            rho = self.ps.rho.copy()
             self.reinitialise_density()
-            self.ps.rho[:] = rho
+        for name, values in kept.items():
+            if keep_rates or name == "rho":
+                self.ps.fields[name][:] = values
         self.report.reset()
         return time.perf_counter() - t0
 
     # --- stepping --------------------------------------------------------------------------------
     def step(self) -> None:
+        """One time step; `check` afterwards (RunError on a blow-up)."""
         tcase = self.case.time
         dt = tcase.dt or self.comm.allreduce(self._local_dt(), op="min")
         dt = min(dt, tcase.end - self.t) if tcase.end > self.t else dt
-        if not dt >= self.min_dt:
-            raise RunError(f"time step collapsed: dt = {dt:.3g} s < {self.min_dt:.3g} s at step "
-                           f"{self.step_no}, t = {self.t:.6g} s")
+        if not dt >= self.min_dt and not self.t + dt >= tcase.end:
+            raise RunError(self._collapse_diagnosis(dt))
         if self.needs_rebuild(dt):
             self.rebuild()
         t0 = time.perf_counter()
@@ -213,110 +224,109 @@ class Simulation:
         own, c = self.ps.owned(), self.const
         return time_step(own, c.h, self.case.time.cfl, c.dim, self.visc_alpha) if own.n else math.inf
 
+    def _collapse_diagnosis(self, dt: float) -> str:
+        """The time step fell below the floor: name the fluid particle with the largest |a|."""
+        own = self.ps.owned()
+        acc = np.sqrt(np.einsum("ij,ij->i", own.a, own.a))
+        i = int(np.argmax(acc)) if own.n else -1
+        worst = max(self.comm.allgather((float(acc[i]), int(own.id[i]), own.x[i].tolist())
+                                        if own.n else (-1.0, -1, [])))
+        return (f"time step collapsed: dt = {dt:.3g} s < floor {self.min_dt:.3g} s "
+                f"(checks.dt_floor = {self.case.checks.dt_floor:g} of cfl h/c0); largest "
+                f"acceleration |a| = {worst[0]:.3g} m/s^2 at particle id {worst[1]}, "
+                f"x = {worst[2]}, step {self.step_no}, t = {self.t:.6g} s")
+
     def check(self) -> None:
-        """Stop on NaN/inf or a particle outside the domain, naming the particle (all ranks)."""
-        own, c = self.ps.owned(), self.const
-        problem = ""
-        bad = ~np.isfinite(own.rho) | ~np.all(np.isfinite(own.x), axis=1)
-        lo, hi = np.asarray(c.domain_min), np.asarray(c.domain_max)
-        out = np.any((own.x < lo) | (own.x > hi), axis=1)
-        if bad.any():
-            i = int(np.argmax(bad))
-            problem = (f"non-finite state: particle id {own.id[i]} at x = {own.x[i].tolist()}, "
-                       f"rho = {own.rho[i]} at step {self.step_no}, t = {self.t:.6g} s")
-        elif out.any():
-            i = int(np.argmax(out))
-            problem = (f"particle id {own.id[i]} left the domain at x = {own.x[i].tolist()} "
-                       f"(domain {lo.tolist()} .. {hi.tolist()}) at step {self.step_no}, "
-                       f"t = {self.t:.6g} s")
-        problems = [p for p in self.comm.allgather(problem) if p]
+        """Stop on NaN/inf, a particle outside the domain or a density outside the band, naming
+        the particle (all ranks agree); also agrees on a pending `stop_request`."""
+        problems, requests = zip(*self.comm.allgather((self._local_problem(), self.stop_request)))
+        problems = [p for p in problems if p]
         if problems:
             raise RunError(problems[0])
+        self.stop_agreed = next((r for r in requests if r), "")
 
-    # --- gauges and output -------------------------------------------------------------------------
-    def gauge_values(self) -> dict:
-        """Every gauge, from sums (or maxima) over each rank's owned particles."""
-        from . import gauges as g
-        own, c, out = self.ps.owned(), self.const, {}
-        self.tait(own.rho, own.p, own.cs)          # pressure of the current density
-        for gauge in self.case.gauges:
-            name = gauge["name"]
-            if gauge["type"] == "front":
-                out[name] = self.comm.allreduce(g.front(own, gauge["axis"]), op="max")
-            elif gauge["type"] == "water_level":
-                heights = g.level_heights(c.domain_min[-1], c.domain_max[-1], c.dp)
-                pts = g.level_points(gauge["position"], heights, c.dim)
-                frac = self.comm.allreduce(g.volume_fraction(pts, own, self.kernel, c.h))
-                out[name] = g.level_from_fraction(heights, frac)
-            else:
-                sums = np.concatenate(g.shepard_sums(np.asarray(gauge["position"], float)[None],
-                                                     own, "p", self.kernel, c.h))
-                num, den = self.comm.allreduce(sums)
-                out[name] = float(num / den) if den > 0 else float("nan")
-        return out
+    def _local_problem(self) -> str:
+        own, c = self.ps.owned(), self.const
+        where = f"at step {self.step_no}, t = {self.t:.6g} s"
+        finite = np.isfinite(own.rho) & np.all(np.isfinite(own.x), axis=1) & \
+            np.all(np.isfinite(own.v), axis=1)
+        if not finite.all():
+            i = int(np.argmin(finite))
+            return (f"non-finite state: particle id {own.id[i]} at x = {own.x[i].tolist()}, "
+                    f"v = {own.v[i].tolist()}, rho = {own.rho[i]} {where}")
+        lo, hi = np.asarray(c.domain_min), np.asarray(c.domain_max)
+        out = np.any((own.x < lo) | (own.x > hi), axis=1)
+        if out.any():
+            i = int(np.argmax(out))
+            return (f"particle id {own.id[i]} left the domain at x = {own.x[i].tolist()} "
+                    f"(domain {lo.tolist()} .. {hi.tolist()}) {where}")
+        low, high = self.case.checks.density_band
+        ratio = own.rho / c.rho0
+        bad = (ratio < low) | (ratio > high)
+        if bad.any():
+            i = int(np.argmax(np.abs(ratio - 1.0)))
+            return (f"density out of band: particle id {own.id[i]} at x = {own.x[i].tolist()} "
+                    f"has rho = {own.rho[i]:.6g} kg/m^3 = {ratio[i]:.4g} rho0, outside "
+                    f"checks.density_band = [{low:g}, {high:g}] {where}")
+        return ""
 
-    def gathered_fields(self) -> dict | None:
-        """Owned rows of every rank, concatenated on rank 0 (None elsewhere)."""
+    # --- what output, gauges and checkpoints read --------------------------------------------
+    def owned_pressure(self) -> np.ndarray:
+        """Pressure (eq. 85) of the owned particles' current density, into new arrays: output
+        must not touch ``p`` and ``cs``, which the next time step reads."""
         own = self.ps.owned()
-        parts = self.comm.gather({k: own.fields[k] for k in ("x", "v", "rho", "p", "m", "id", "kind")})
+        p, cs = np.empty(own.n), np.empty(own.n)
+        self.tait(own.rho, p, cs)
+        return p
+
+    def gauge_values(self) -> dict | None:
+        """Every gauge, evaluated on rank 0 from the particles the ranks send it (None elsewhere)."""
+        own, c = self.ps.owned(), self.const
+        p = self.owned_pressure()
+        nearby = [gauges.nearby(g, own, p, c.support) for g in self.case.gauges]
+        parts = self.comm.gather(nearby)
         if self.comm.rank != 0:
             return None
-        return {k: np.concatenate([part[k] for part in parts]) for k in parts[0]}
+        return {g["name"]: gauges.evaluate(g, gauges.merge([part[k] for part in parts]),
+                                           self.kernel, c.h, c.dim, c.domain_min[-1],
+                                           c.domain_max[-1], c.dp)
+                for k, g in enumerate(self.case.gauges)}
 
-    def write_snapshot(self, path: Path) -> None:
-        own = self.ps.owned()
-        self.tait(own.rho, own.p, own.cs)          # output pressure of the current density
-        fields = self.gathered_fields()
+    def snapshot_attrs(self) -> dict:
         c = self.const
-        if fields is not None:
-            write_snapshot(path, fields, {"time": self.t, "step": self.step_no, "dp": c.dp,
-                                          "h": c.h, "dimension": c.dim, "case": self.case.text,
-                                          "parsph_version": __version__, "ranks": self.comm.size})
-        self.last_snapshot_step = self.step_no
+        return {"time": self.t, "step": self.step_no, "dp": c.dp, "h": c.h, "dimension": c.dim,
+                "case": self.case.text, "parsph_version": __version__, "ranks": self.comm.size}
 
-    def run(self) -> dict:
-        """Step to time.end, writing snapshots, gauges and summary.json; returns the summary."""
-        case = self.case
-        root = self.comm.rank == 0
-        if root:
-            self.output.mkdir(parents=True, exist_ok=True)
-        compile_s = self.compile()
-        interval = case.output.interval or case.time.end / 20
-        gauge_every = case.output.gauge_interval or case.time.end / 1000
-        writer = GaugeWriter(self.output, [g["name"] for g in case.gauges]) if root else None
-        n_snap, next_snap, next_gauge = 0, 0.0, 0.0
-        loop_start = time.perf_counter()
-        error = None
-        try:
-            while True:
-                tio = time.perf_counter()
-                done = self.t >= case.time.end * (1 - 1e-12) or \
-                    bool(case.time.max_steps and self.step_no >= case.time.max_steps)
-                if self.t >= next_snap - 1e-12 * interval or \
-                        (done and self.last_snapshot_step != self.step_no):
-                    self.write_snapshot(snapshot_path(self.output, n_snap))
-                    n_snap += 1
-                    next_snap = n_snap * interval
-                if case.gauges and self.t >= next_gauge - 1e-12:
-                    values = self.gauge_values()
-                    if root:
-                        writer.write(self.t, values)
-                    next_gauge = self.t + gauge_every
-                self.report.add_time("io", time.perf_counter() - tio)
-                if done:
-                    break
-                self.step()
-                self.report.progress(loop_start)
-        except RunError as exc:
-            error = str(exc)
-            self.write_snapshot(self.output / "snap_failed.h5")
-        finally:
-            if writer:
-                writer.close()
-        summary = self.report.summary(time.perf_counter() - loop_start, compile_s, n_snap, error)
-        if root:
-            write_json(self.output / "summary.json", summary)
-        self.report.print_summary(summary)
-        if error:
-            raise RunError(error)
-        return summary
+    def write_snapshot(self, path: Path, use_mpio: bool | None = None) -> None:
+        """This rank's owned particles into the shared snapshot file ``path`` (collective)."""
+        own = self.ps.owned()
+        fields = dict(own.fields, p=self.owned_pressure())
+        write_snapshot(path, self.comm, fields, self.snapshot_attrs(), use_mpio)
+
+    def state(self) -> dict:
+        """Everything besides the particle fields that the next steps depend on (JSON-able)."""
+        return {"t": self.t, "step": self.step_no, "dt": self.dt, "slab_axis": self.slabs.axis,
+                "slab_edges": self.slabs.edges.tolist()}
+
+    def restore(self, fields: dict, state: dict, exact: bool) -> None:
+        """Take a checkpoint's rows and state.  ``exact``: these are this rank's own rows (same
+        rank count); else they are every row, and new balanced slabs pick this rank's share."""
+        ps = self.ps
+        ps.drop_ghosts()
+        ps.keep(np.zeros(ps.n, bool))
+        if exact:
+            self.slabs = Slabs(state["slab_axis"], np.asarray(state["slab_edges"], float))
+        else:
+            self.slabs = self._initial_slabs(SimpleNamespace(x=fields["x"], kind=fields["kind"]))
+            mine = self.slabs.owner(fields["x"]) == self.comm.rank
+            fields = {name: values[mine] for name, values in fields.items()}
+        ps.append({name: fields[name] for name in ps.fields})
+        ps.n_local = ps.n
+        self.t, self.step_no, self.dt = state["t"], state["step"], state["dt"]
+        self.balanced_at, self.forces_at_balance = self.step_no, 0.0
+        self.grid = self.halo = None
+
+    def run(self, restart: str | Path | None = None) -> dict:
+        """Step to time.end with output (see `parsph.driver.run`); returns the summary."""
+        from .driver import run
+        return run(self, restart)

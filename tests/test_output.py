@@ -85,7 +85,12 @@ def test_final_snapshot_equals_memory(run):
     data, attrs = read_snapshot(snapshot_path(out, STEPS))
     assert attrs["step"] == sim.step_no and attrs["time"] == sim.t
     for out_name, field in FIELDS.items():
-        np.testing.assert_array_equal(data[out_name], sim.ps.sorted_by_id(field), err_msg=out_name)
+        if field != "p":
+            np.testing.assert_array_equal(data[out_name], sim.ps.sorted_by_id(field), err_msg=out_name)
+    # pressure is written for the density at the snapshot time: Tait, eq. 85, B = c0^2 rho0/7
+    b = sim.const.c0**2 * RHO0 / 7.0
+    np.testing.assert_allclose(data["pressure"], b * ((sim.ps.sorted_by_id("rho") / RHO0)**7 - 1),
+                               rtol=1e-12, atol=1e-9 * b)
     assert np.all(np.isfinite(data["position"])) and np.all(np.isfinite(data["density"]))
     # boundary particles stay put, and the water barely moves in 5 steps
     first, _ = read_snapshot(snapshot_path(out, 0))

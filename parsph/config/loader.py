@@ -243,6 +243,10 @@ def _cross_check(case: dict):
     if not any(item["type"] == "fluid_box" for item in case["geometry"]):
         got = ", ".join(item["type"] for item in case["geometry"]) or "none"
         raise CaseError(f"geometry: needs at least one item of type fluid_box (got: {got})")
+    band = case["checks"]["density_band"]
+    if len(band) != 2 or not 0 < band[0] < 1 < band[1]:
+        raise CaseError(f"checks.density_band = {_show(band)}: must be [low, high] with "
+                        f"0 < low < 1 < high (fractions of rho0)")
     seen = {}
     for i, gauge in enumerate(case["gauges"]):
         here, name = f"gauges[{i}]", gauge["name"]

@@ -146,6 +146,17 @@ SCHEMA: dict = {
         "directory": Key("str", None, nullable=True, doc="run folder; default runs/NAME (--output overrides)"),
         "gauge_interval": Key("float", None, nullable=True, unit="s", minimum=0.0, exclusive_minimum=True,
                               doc="simulated time between gauge samples; default: time.end / 1000"),
+        "checkpoint_interval": Key("float", None, nullable=True, unit="s", minimum=0.0,
+                                   exclusive_minimum=True,
+                                   doc="simulated time between checkpoints (restart files); "
+                                       "default: time.end / 10"),
+        "checkpoints_kept": Key("int", 2, minimum=1, doc="newest checkpoints kept on disk"),
+    },
+    "checks": {
+        "density_band": Key("floats", [0.8, 1.25], doc="[low, high]: stop when any density leaves "
+                                                       "[low rho0, high rho0]"),
+        "dt_floor": Key("float", 1e-3, minimum=0.0, exclusive_minimum=True,
+                        doc="stop when dt falls below this fraction of cfl * h / c0"),
     },
     "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall, ...}", item=GEOMETRY_ITEM),
     "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure, name: ...}", item=GAUGE_ITEM),

@@ -2,40 +2,43 @@
 
 Layout (documented in the README):
     /particles/position (n, dim)  /particles/velocity (n, dim)  /particles/density (n,)
-    /particles/pressure (n,)      /particles/mass (n,)          /particles/id (n,)
+    /particles/pressure (n,)      /particles/mass (n,)          /particles/id (n,) int64
     /particles/kind (n,) int8 (0 fluid, 1 boundary)
-    attributes on /: time, step, dp, h, dimension, case (the case file's text), parsph_version
-A file is written under a temporary name and renamed when complete, so a snapshot that exists
-is whole.
+    attributes on /: time, step, dp, h, dimension, case (the case file's text), parsph_version,
+    ranks (how many wrote it; nothing in the file depends on it)
+Before writing, the rows go to the ranks by id range (`parsph.parallel.redistribute`), so the
+file is in id order whatever the rank count, and a reader needs no knowledge of the ranks.
+Every rank then writes its block of the shared datasets (`shared_file.write_rows`); a file is
+visible under its final name only when complete.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import h5py
-import numpy as np
+
+from ..parallel.redistribute import by_key_range
+from .shared_file import write_rows
 
 FIELDS = {"position": "x", "velocity": "v", "density": "rho", "pressure": "p", "mass": "m",
           "id": "id", "kind": "kind"}
+FAILED = "snap_failed.h5"
 
 
 def snapshot_path(folder: Path, index: int) -> Path:
     return Path(folder) / f"snap_{index:05d}.h5"
 
 
-def write_snapshot(path: Path, fields: dict, attrs: dict) -> None:
-    """Write particle ``fields`` (parsph names, e.g. 'x', 'rho') ordered by id, then rename."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    order = np.argsort(fields["id"], kind="stable")
-    with h5py.File(tmp, "w") as f:
-        grp = f.create_group("particles")
-        for out_name, field in FIELDS.items():
-            grp.create_dataset(out_name, data=fields[field][order])
-        for key, value in attrs.items():
-            f.attrs[key] = value
-    os.replace(tmp, path)
+def snapshot_files(folder: Path) -> list[Path]:
+    """The complete snapshots of a run folder, in time order (not the failure snapshot)."""
+    return sorted(Path(folder).glob("snap_[0-9]*.h5"))
+
+
+def write_snapshot(path: Path, comm, fields: dict, attrs: dict, use_mpio: bool | None = None) -> None:
+    """Write this rank's rows of ``fields`` (parsph names: 'x', 'rho', ...) into one snapshot."""
+    rows = by_key_range({name: fields[name] for name in FIELDS.values()}, "id", comm)
+    write_rows(path, comm, "particles", {out: rows[name] for out, name in FIELDS.items()},
+               attrs, use_mpio)
 
 
 def read_snapshot(path: Path) -> tuple[dict, dict]:

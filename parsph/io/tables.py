@@ -8,18 +8,28 @@ from pathlib import Path
 class GaugeWriter:
     """``OUTPUT/gauges/NAME.csv``: time in the first column, the gauge's value after it."""
 
-    def __init__(self, folder: Path, names: list[str]):
+    def __init__(self, folder: Path, names: list[str], resume_rows: int | None = None):
+        """New files; or, with ``resume_rows``, the existing files cut to that many rows (what
+        a checkpoint had written), to be continued."""
         self.folder = Path(folder) / "gauges"
         self.folder.mkdir(parents=True, exist_ok=True)
         self.files = {}
+        self.rows = resume_rows or 0
         for name in names:
-            f = open(self.folder / f"{name}.csv", "w")
-            f.write(f"time,{name}\n")
+            path = self.folder / f"{name}.csv"
+            if resume_rows is None or not path.exists():
+                f = open(path, "w")
+                f.write(f"time,{name}\n")
+            else:
+                kept = path.read_text().splitlines(keepends=True)[:resume_rows + 1]
+                f = open(path, "w")
+                f.writelines(kept)
             self.files[name] = f
 
     def write(self, time: float, values: dict) -> None:
         for name, value in values.items():
             self.files[name].write(f"{time:.9g},{value:.9g}\n")
+        self.rows += 1
 
     def flush(self) -> None:
         for f in self.files.values():

@@ -16,6 +16,7 @@ class SerialComm:
     """One rank: every collective returns its own input."""
     rank = 0
     size = 1
+    mpi = None          # no mpi4py communicator (parallel HDF5 needs one)
 
     def allreduce(self, value, op="sum"):
         return value
@@ -49,6 +50,7 @@ class MPIComm:
         from mpi4py import MPI
         self._mpi = MPI
         self.comm = MPI.COMM_WORLD
+        self.mpi = self.comm            # what h5py's MPI-IO driver takes
         self.rank = self.comm.Get_rank()
         self.size = self.comm.Get_size()
         self._ops = {"sum": MPI.SUM, "max": MPI.MAX, "min": MPI.MIN}

@@ -1,0 +1,1 @@
+"""Interpolation of scattered data (reference section 2): plain numpy arrays in and out."""
