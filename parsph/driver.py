@@ -2,9 +2,9 @@
 restart, stop signals, progress and the summary.
 
 At every step boundary, in this order: a snapshot when due, gauges when due, a checkpoint
-when due or when a stop was requested, then the next step.  A checkpoint re-sorts the
-particles first (in the uninterrupted run too), so a restart rebuilds exactly the same cells
-and halo and continues bit for bit.  SIGTERM, SIGINT and SIGUSR1 ask for a stop: the current
+when due or when a stop was requested, then the next step.  A checkpoint holds each rank's
+rows in the order of their last cell sort, with the positions of that sort (``x_sorted``), so
+a restart on the same ranks rebuilds the same cells and halo and continues bit for bit.  SIGTERM, SIGINT and SIGUSR1 ask for a stop: the current
 step finishes, every rank agrees on the stop in the step's check, a checkpoint is written and
 `Interrupted` is raised.  (Under Open MPI's ``mpirun``, SIGTERM and SIGINT reach the ranks
 with only about a second before SIGKILL; ``kill -USR1 <mpirun pid>`` is forwarded as is and
@@ -151,8 +151,7 @@ def run(sim, restart: str | Path | None = None) -> dict:
 
 
 def _checkpoint(sim, schedule: Schedule, writer, every: float) -> None:
-    """Re-sort, then write the checkpoint with the schedule as it will be after it."""
-    sim.rebuild()
+    """Write the checkpoint, with the schedule as it will be after it."""
     schedule.next_checkpoint = (int(sim.t / every + 1e-9) + 1) * every
     if writer:
         writer.flush()

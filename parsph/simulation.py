@@ -83,6 +83,7 @@ class Simulation:
         self.balanced_at, self.forces_at_balance = 0, 0.0
         self.stop_request = ""      # set (e.g. by a signal handler) to stop after this step
         self.stop_agreed = ""       # the request, once every rank has seen it (in `check`)
+        self.resumed_exact = False  # restored from a checkpoint of this rank count
 
     # --- decomposition -------------------------------------------------------------------------
     def _initial_slabs(self, ps) -> Slabs:
@@ -121,22 +122,36 @@ class Simulation:
                                     self.comm.size)
         return True
 
-    def rebuild(self, balance: bool = True) -> None:
-        """Between steps: migrate, rebalance, rebuild the halo, sort both blocks by cell."""
+    def rebuild(self, balance: bool = True, resume: bool = False) -> None:
+        """Between steps: migrate, rebalance, rebuild the halo, sort both blocks by cell.
+
+        ``resume``: rebuild instead the halo and cells of the last sort, from ``x_sorted``,
+        with nothing migrated (a restart on the same ranks, whose rows are still in that sort's
+        order), so the restarted run visits every pair in the uninterrupted run's order.
+        """
         t0 = time.perf_counter()
         ps = self.ps
         ps.drop_ghosts()
-        moved = migrate(ps, self.slabs, self.comm)
-        if balance and self._rebalance():
+        moved = 0 if resume else migrate(ps, self.slabs, self.comm)
+        if balance and not resume and self._rebalance():
             moved += migrate(ps, self.slabs, self.comm)
             self.report.count("rebalances")
+        current = ps.x.copy() if resume else None
+        if resume:
+            ps.x[:] = ps.x_sorted
         t1 = time.perf_counter()
         self.halo = HaloPlan(ps, self.slabs, self.comm, self.cell_size)
         t2 = time.perf_counter()
         order, self.grid = build_grid(ps.x, self.cell_size, ps.n_local, self.anchor)
         ps.permute(order)
         self.halo.reorder(order, ps.n_local)
-        ps.x_sorted[:] = ps.x
+        if resume:
+            if not np.array_equal(order[:ps.n_local], np.arange(ps.n_local)):
+                raise RuntimeError("restart: the checkpoint's rows are not in the order of their "
+                                   "last cell sort")
+            ps.x[:ps.n_local] = current
+        else:
+            ps.x_sorted[:] = ps.x
         self.report.count("rebuilds")
         self.report.count("migrated", moved)
         self.report.add_time("migration", t1 - t0)
@@ -187,7 +202,7 @@ class Simulation:
         checkpoint's, so it continues exactly where the interrupted run was.
         """
         t0 = time.perf_counter()
-        self.rebuild(balance=not keep_rates)
+        self.rebuild(balance=not keep_rates, resume=keep_rates and self.resumed_exact)
         kept = {name: self.ps.fields[name].copy() for name in PASS_OUTPUTS + ("rho",)}
         for what in self.passes:
             self.evaluate(None, what)
@@ -325,6 +340,7 @@ class Simulation:
         self.t, self.step_no, self.dt = state["t"], state["step"], state["dt"]
         self.balanced_at, self.forces_at_balance = self.step_no, 0.0
         self.grid = self.halo = None
+        self.resumed_exact = exact
 
     def run(self, restart: str | Path | None = None) -> dict:
         """Step to time.end with output (see `parsph.driver.run`); returns the summary."""

@@ -9,27 +9,10 @@ rank's timers; waiting for a slower rank inside a collective counts as communica
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import subprocess
-import sys
-import tempfile
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from launch import run_case as run
+
 A = 0.05715
-
-
-def run(ranks: int, sets: list[str]) -> dict:
-    with tempfile.TemporaryDirectory() as out:
-        cmd = [sys.executable, "-m", "parsph", str(ROOT / "cases" / "dam_break_2d.yaml"), "-q",
-               "-o", out, *[a for s in sets for a in ("--set", s)]]
-        env = dict(os.environ, NUMBA_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
-                   OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        if ranks > 1:
-            cmd = ["mpirun", "-n", str(ranks), "--bind-to", "core"] + cmd
-        subprocess.run(cmd, check=True, cwd=ROOT, env=env)
-        return json.loads((Path(out) / "summary.json").read_text())
 
 
 def main():

@@ -12,13 +12,18 @@ from ..conftest import ROOT
 SCRIPTS = ROOT / "tests" / "mpi" / "scripts"
 
 
-def mpirun(n: int, args: list, timeout: float = 300) -> subprocess.CompletedProcess:
+def mpi_env() -> dict:
+    """Environment for mpirun: as root, more ranks than cores, one numba thread per rank."""
     if shutil.which("mpirun") is None:
         pytest.skip("mpirun not installed")
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1", NUMBA_NUM_THREADS="1")
+    return dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                OMPI_MCA_rmaps_base_oversubscribe="1", NUMBA_NUM_THREADS="1")
+
+
+def mpirun(n: int, args: list, timeout: float = 300) -> subprocess.CompletedProcess:
     cmd = ["mpirun", "-n", str(n), sys.executable, *[str(a) for a in args]]
-    out = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout)
+    out = subprocess.run(cmd, cwd=ROOT, env=mpi_env(), capture_output=True, text=True,
+                         timeout=timeout)
     assert out.returncode == 0, f"{' '.join(cmd)} failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}"
     return out
 
