@@ -13,11 +13,12 @@ import traceback
 
 from .config import CaseError, load_case
 
-COMMANDS = ("run", "check", "info", "export")
+COMMANDS = ("run", "check", "info", "export", "probe")
 EXIT_CASE_ERROR, EXIT_RUN_ERROR, EXIT_INTERRUPTED = 2, 3, 4
 DESCRIPTIONS = {"run": "Run an SPH case.", "check": "Validate a case and print what would run.",
                 "info": "Print what a snapshot or checkpoint file (or a run folder) holds.",
-                "export": "Convert a run's snapshots to VTU files (and a .pvd series) for ParaView."}
+                "export": "Convert a run's snapshots to VTU files (and a .pvd series) for ParaView.",
+                "probe": "Sample a snapshot field at points, along a line or on a grid (CSV)."}
 
 
 def _parser(command: str) -> argparse.ArgumentParser:
@@ -25,6 +26,19 @@ def _parser(command: str) -> argparse.ArgumentParser:
                                 description=DESCRIPTIONS[command])
     if command == "info":
         p.add_argument("path", help="snapshot or checkpoint (.h5), or a run folder")
+        return p
+    if command == "probe":
+        p.add_argument("run_dir", help="run folder with snap_*.h5")
+        where = p.add_mutually_exclusive_group(required=True)
+        where.add_argument("--points", metavar="FILE", help="one point per line: x,y[,z]")
+        where.add_argument("--line", metavar="X0,Y0:X1,Y1:N", help="N points along a segment")
+        where.add_argument("--grid", metavar="X0,Y0:X1,Y1:NX,NY", help="a regular grid over a box")
+        p.add_argument("--field", default="pressure",
+                       help="snapshot dataset: pressure, density, velocity, ... (default pressure)")
+        p.add_argument("--method", default="shepard", choices=("shepard", "mls", "rbf"),
+                       help="SPH with Shepard normalisation, linear MLS, or Wendland RBF")
+        p.add_argument("--snapshot", type=int, help="only snapshot N (default: every snapshot)")
+        p.add_argument("--output", "-o", default="probe.csv", help="CSV file (default probe.csv)")
         return p
     if command == "export":
         p.add_argument("run_dir", help="run folder with snap_*.h5")
@@ -65,6 +79,8 @@ def main(argv=None) -> int:
     try:
         if command in ("info", "export"):
             return _inspect(command, args)
+        if command == "probe":
+            return _probe(args)
         case = load_case(args.case, args.set)
         if command == "check":
             check(case)
@@ -87,6 +103,25 @@ def _inspect(command: str, args) -> int:
     except (FileNotFoundError, OSError, KeyError) as exc:
         print(f"parsph: error: {exc}", file=sys.stderr)
         return EXIT_CASE_ERROR
+    return 0
+
+
+def _probe(args) -> int:
+    from .io.tables import read_points
+    from .parallel.comm import get_comm
+    from .probe import grid_points, line_points, probe
+    comm = get_comm()
+    try:
+        points = read_points(args.points) if args.points else \
+            line_points(args.line) if args.line else grid_points(args.grid)
+        rows = probe(args.run_dir, points, args.field, args.method, args.output, comm,
+                     args.snapshot)
+    except (ValueError, FileNotFoundError, KeyError) as exc:
+        if comm.rank == 0:
+            print(f"parsph: error: {str(exc).strip(chr(34))}", file=sys.stderr)
+        return EXIT_CASE_ERROR
+    if comm.rank == 0:
+        print(f"parsph: wrote {rows} rows to {args.output}")
     return 0
 
 

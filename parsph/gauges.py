@@ -3,8 +3,9 @@
 ``front``: coordinate of the foremost fluid particle along an axis (dam-break surge front).
 ``water_level``: free-surface elevation at a horizontal position: the highest point of the
 vertical line where the kernel-weighted fluid volume fraction sum_j (m_j/rho_j) W reaches 1/2
-(the convention of DualSPHysics' GaugeSWL).  ``pressure``: SPH interpolation of p at a point
-with Shepard normalisation (eqs. 41 and 57) over fluid particles.
+(the convention of DualSPHysics' GaugeSWL).  ``pressure``: p at a point interpolated from the
+fluid particles by the gauge's ``method`` (`parsph.interpolate.particles`: SPH with Shepard
+normalisation, eqs. 41 and 57, by default; linear MLS; Wendland RBF).
 
 A gauge is evaluated in two halves, so that one rank can do it for all (the design: gauges on
 rank 0).  `nearby` picks, on each rank, the fluid particles that can reach the gauge (within
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .interpolate.particles import sample
 from .particles import FLUID
 
 SENT_FIELDS = ("id", "x", "m", "rho", "p")      # what a rank sends rank 0 of each particle
@@ -59,10 +61,8 @@ def evaluate(gauge: dict, near: dict, kernel, h: float, dim: int, bottom: float,
         fraction = volume_fraction(level_points(gauge["position"], heights, dim), near["x"], vol,
                                    kernel, h)
         return level_from_fraction(heights, fraction)
-    w = kernel.value(np.linalg.norm(near["x"] - np.asarray(gauge["position"], float), axis=1),
-                     h, dim) * vol
-    den = w.sum()
-    return float(np.dot(w, near["p"]) / den) if den > 0 else float("nan")
+    point = np.asarray(gauge["position"], float)[None]
+    return float(sample(gauge["method"], near["x"], near["p"], vol, kernel, h, point)[0])
 
 
 def volume_fraction(points, x, vol, kernel, h: float):

@@ -24,6 +24,8 @@ CASE = {
     "geometry": [{"type": "tank", "min": [0.0, 0.0], "max": [0.4, 0.3]},
                  {"type": "fluid_box", "min": [0.0, 0.0], "max": [0.4, H_WATER]}],
     "gauges": [{"type": "pressure", "name": "p_bed", "position": list(P_AT)},
+               {"type": "pressure", "name": "p_bed_mls", "position": list(P_AT), "method": "mls"},
+               {"type": "pressure", "name": "p_bed_rbf", "position": list(P_AT), "method": "rbf"},
                {"type": "water_level", "name": "level", "position": [0.2]},
                {"type": "front", "name": "front"}],
 }
@@ -102,7 +104,7 @@ def test_final_snapshot_equals_memory(run):
 
 def test_gauge_files(run):
     sim, summary, out = run
-    for name in ("p_bed", "level", "front"):
+    for name in ("p_bed", "p_bed_mls", "p_bed_rbf", "level", "front"):
         path = out / "gauges" / f"{name}.csv"
         assert path.read_text().splitlines()[0] == f"time,{name}"
         t, v = read_gauge(path)
@@ -116,12 +118,22 @@ def test_water_level_of_still_water(run):
     assert np.all(np.abs(np.asarray(level) - H_WATER) <= DP)
 
 
-def test_pressure_of_still_water_at_step_0(run):
+@pytest.mark.parametrize("name", ["p_bed", "p_bed_mls", "p_bed_rbf"])
+def test_pressure_of_still_water_at_step_0(run, name):
+    """Every interpolation method gives the hydrostatic pressure rho0 g (H - y) within 5%."""
     sim, summary, out = run
-    _, p = read_gauge(out / "gauges" / "p_bed.csv")
+    _, p = read_gauge(out / "gauges" / f"{name}.csv")
     expected = RHO0 * G * (H_WATER - P_AT[1])
     assert p[0] == pytest.approx(expected, rel=0.05)
     assert p[-1] == pytest.approx(expected, rel=0.05)
+
+
+def test_gauge_methods_differ(run):
+    """The three methods are really used: their values differ (by interpolation error only)."""
+    sim, summary, out = run
+    values = [read_gauge(out / "gauges" / f"{name}.csv")[1][0]
+              for name in ("p_bed", "p_bed_mls", "p_bed_rbf")]
+    assert len({round(v, 6) for v in values}) == 3, values
 
 
 def test_run_that_blows_up_raises_and_keeps_snapshots(tmp_path, run):

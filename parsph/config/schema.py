@@ -60,7 +60,9 @@ GAUGE_ITEM = {
     },
     "pressure": {
         "name": Key("str", doc="gauge name"),
-        "position": Key("vector", doc="point where pressure is interpolated (Shepard, fluid only)", unit="m"),
+        "position": Key("vector", doc="point where pressure is interpolated (fluid particles only)", unit="m"),
+        "method": Key("choice", "shepard", choices=("shepard", "mls", "rbf"),
+                      doc="interpolation: SPH with Shepard normalisation, linear MLS, or Wendland RBF"),
     },
 }
 

@@ -47,3 +47,18 @@ def read_snapshot(path: Path) -> tuple[dict, dict]:
         data = {name: f["particles"][name][...] for name in f["particles"]}
         attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
     return data, attrs
+
+
+def read_snapshot_rows(path: Path, names, start: int, stop: int) -> tuple[dict, dict]:
+    """Rows [start, stop) of the datasets ``names`` of one snapshot, and its attributes (each
+    rank of ``parsph probe`` reads its own block)."""
+    with h5py.File(path, "r") as f:
+        data = {name: f["particles"][name][start:stop] for name in names}
+        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+    return data, attrs
+
+
+def snapshot_size(path: Path) -> int:
+    with h5py.File(path, "r") as f:
+        return len(f["particles/id"])
+

@@ -54,3 +54,26 @@ def read_gauge(path: Path):
 
 def write_json(path: Path, data: dict) -> None:
     Path(path).write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+
+
+def read_points(path: Path):
+    """Probe points from a CSV or whitespace file, one point per line (``#`` lines skipped)."""
+    import numpy as np
+    rows = [line.replace(",", " ").split() for line in Path(path).read_text().splitlines()
+            if line.strip() and not line.lstrip().startswith("#")]
+    try:
+        points = np.array([[float(v) for v in row] for row in rows])
+    except ValueError:
+        raise ValueError(f"--points {path}: every line must hold 2 or 3 numbers") from None
+    if points.ndim != 2 or points.shape[1] not in (2, 3) or not len(points):
+        raise ValueError(f"--points {path}: every line must hold 2 or 3 numbers")
+    return points
+
+
+def write_probe_csv(path: Path, columns: list[str], rows) -> None:
+    """One row per (snapshot, point): time, step, point, coordinates, field value(s)."""
+    with open(path, "w") as f:
+        f.write(",".join(columns) + "\n")
+        for row in rows:
+            f.write(",".join(f"{v:.9g}" if isinstance(v, float) else str(v) for v in row) + "\n")
+

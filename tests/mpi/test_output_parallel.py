@@ -158,3 +158,16 @@ def test_snapshot_equals_memory_through_mpio_and_gather(ranks):
     assert out.stdout.startswith("OK"), out.stdout
     if ranks == 3:
         assert "owned=[" in out.stdout and ", 0]" in out.stdout, out.stdout
+
+
+@pytest.mark.parametrize("method", ["shepard", "mls", "rbf"])
+def test_probe_on_two_ranks_equals_one(reference, tmp_path, method):
+    """Each rank reads a block of rows and sends rank 0 the particles near the line; ordered by
+    id there, the numbers are the serial ones exactly."""
+    args = ["-m", "parsph", "probe", reference, "--line", "0.0,0.01:0.3,0.01:31", "--method",
+            method, "--field", "pressure"]
+    serial(args + ["-o", tmp_path / "one.csv"])
+    mpirun(2, args + ["-o", tmp_path / "two.csv"])
+    one = (tmp_path / "one.csv").read_text()
+    assert one == (tmp_path / "two.csv").read_text()
+    assert len(one.splitlines()) == 1 + 31 * len(snapshot_files(reference))
