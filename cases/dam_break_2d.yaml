@@ -27,3 +27,10 @@ geometry:
   - {type: fluid_box, min: [0.0, 0.0], max: [0.05715, 0.1143]}
 gauges:
   - {type: front, name: front}
+# Reference data for tools/accuracy_cost.py: the front's arrival times against two digitisations
+# of Martin & Moyce's n^2 = 2 measurements (cases/data/, sources in their '#' lines).
+reference:
+  measure: front_arrival
+  gauge: front
+  data: [data/mm1952_front_n2_2_a2.25in_pysph.csv, data/mm1952_front_n2_2_lethe.csv]
+  length: 0.05715

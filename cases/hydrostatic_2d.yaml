@@ -18,3 +18,6 @@ geometry:
 gauges:
   - {type: pressure, name: bed_pressure, position: [0.5, 0.05]}
   - {type: water_level, name: level, position: [0.5]}
+reference:
+  measure: hydrostatic_pressure
+  gauge: bed_pressure

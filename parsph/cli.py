@@ -70,6 +70,12 @@ def check(case) -> None:
           f"t = {case.time.end:g} s")
     print(f"  domain {list(e['domain_min'])} .. {list(e['domain_max'])}")
     print(f"  memory estimate {e['memory_estimate_bytes'] / 2**20:.1f} MiB")
+    from .kernels import MIN_STILL_WATER_HDX
+    least = MIN_STILL_WATER_HDX[phys.kernel]
+    if least is None or case.particles.hdx < least:
+        advice = f"use hdx >= {least}" if least else "no hdx tried keeps still water below 1% sqrt(gH)"
+        print(f"  warning: kernel {phys.kernel} at hdx = {case.particles.hdx:g}: {advice} "
+              f"(tests/stability)")
 
 
 def main(argv=None) -> int:

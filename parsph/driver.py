@@ -20,7 +20,7 @@ from pathlib import Path
 from .io.checkpoint import newest_checkpoint, read_checkpoint, write_checkpoint
 from .io.snapshots import FAILED, snapshot_path
 from .io.tables import GaugeWriter, write_json
-from .io.xdmf import describe, write_xdmf
+from .io.xdmf import describe, entry, write_xdmf
 from .simulation import RunError
 
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGUSR1)
@@ -94,6 +94,7 @@ def run(sim, restart: str | Path | None = None) -> dict:
     xdmf = [describe(snapshot_path(out, i)) for i in range(schedule.snapshots)] \
         if root and restart is not None else []
     sim.report.start(restart is not None)
+    n_total = comm.allreduce(sim.ps.n_local)
     loop_start = time.perf_counter()
     error = interrupted = None
     try:
@@ -107,7 +108,7 @@ def run(sim, restart: str | Path | None = None) -> dict:
                     path = snapshot_path(out, schedule.snapshots)
                     sim.write_snapshot(path)
                     if root:
-                        xdmf.append(describe(path))
+                        xdmf.append(entry(path.name, sim.t, n_total, sim.const.dim))
                         write_xdmf(out, xdmf)
                     schedule.snapshots += 1
                     schedule.next_snapshot = schedule.snapshots * interval

@@ -314,6 +314,14 @@ KERNELS: dict[str, Kernel] = {
 }
 
 
+# Smallest h/dp at which each kernel keeps water at rest still (spurious speed below 1% of
+# sqrt(gH) for 100 sqrt(H/g), tests/stability): Wendland C2 (= eq. 46) needs 1.5, at 1.3 it
+# reaches 1.05% after 3.4 s in a 10-row tank.  The quadratic (eq. 44) and MPS (eq. 43)
+# kernels pass no h/dp tried (1.3-2.0): 1.04% and 1.6% within the first 0.5 s.
+MIN_STILL_WATER_HDX = {"cubic": 1.3, "gaussian": 1.3, "quartic": 1.3, "quintic": 1.5,
+                       "wendland_c2": 1.5, "quadratic": None, "mps": None}
+
+
 def get_kernel(name: str) -> Kernel:
     """The kernel called `name`; ValueError listing the allowed names otherwise."""
     try:

@@ -102,6 +102,17 @@ def initial_density(case, x, kind, c: Constants) -> np.ndarray:
     return rho
 
 
+def initial_velocity(case, x, kind) -> np.ndarray:
+    """Each fluid box's ``velocity`` for the fluid particles inside it; zero elsewhere."""
+    v = np.zeros_like(x)
+    for box in fluid_boxes(case):
+        if box.get("velocity") is not None:
+            inside = (kind == FLUID) & np.all((x >= np.asarray(box["min"])) &
+                                              (x <= np.asarray(box["max"])), axis=1)
+            v[inside] = box["velocity"]
+    return v
+
+
 def build_particles(case) -> tuple[ParticleSet, Constants]:
     dp = case.particles.dp
     bnd = case.physics.boundary
@@ -111,7 +122,7 @@ def build_particles(case) -> tuple[ParticleSet, Constants]:
     c = constants(case, x)
     rho = initial_density(case, x, kind, c)
     mass = np.full(len(x), c.rho0 * dp ** c.dim)     # uniform mass rho0 dp^d, as DualSPHysics
-    ps = ParticleSet(x, np.zeros_like(x), rho, mass, kind, np.arange(len(x)))
+    ps = ParticleSet(x, initial_velocity(case, x, kind), rho, mass, kind, np.arange(len(x)))
     ps.add("phimax", np.zeros(len(x)))
     return ps, c
 

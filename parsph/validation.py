@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -36,3 +37,45 @@ def still_water_metrics(sim, gauge_csv, y_gauge: float, depth: float, g: float =
             "pressure_error": float(np.max(np.abs(late / expected - 1))),
             "pressure_mean_error": float(np.mean(late / expected - 1)),
             "lowest_fluid": float(sim.ps.x[fluid, -1].min())}
+
+
+def reference_files(case) -> list[Path]:
+    """The case's reference data files, relative to the case file (CaseError if missing)."""
+    from .config import CaseError
+    base = Path(case.source).parent if case.source else Path.cwd()
+    files = [base / name for name in case.reference.data]
+    for k, path in enumerate(files):
+        if not path.exists():
+            raise CaseError(f"reference.data[{k}] = '{case.reference.data[k]}': file {path} not found")
+    return files
+
+
+def read_columns(path: Path) -> dict:
+    """Columns of a CSV whose '#' lines are its citation, as float arrays."""
+    rows = [r for r in Path(path).read_text().splitlines() if r and not r.startswith("#")]
+    names = rows[0].split(",")
+    values = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
+    return {name: values[:, k] for k, name in enumerate(names)}
+
+
+def case_error(case, run_dir) -> tuple[float, np.ndarray]:
+    """The run's error by the case's ``reference`` measure, and the simulated numbers it compares
+    (for self-convergence): front_arrival: RMS over the data's (T, Z) points reached in the run
+    of T_sim(Z) - T (dimensionless), with T_sim at each Z; hydrostatic_pressure: the largest
+    |p / (rho0 g (H - y)) - 1| of the gauge over the second half of the run, with the gauge's
+    late mean pressure."""
+    from .io.tables import read_gauge
+    from .setup import fluid_depth, gravity_vector
+    ref = case.reference
+    t, value = (np.asarray(v) for v in read_gauge(Path(run_dir) / "gauges" / f"{ref.gauge}.csv"))
+    g = float(np.linalg.norm(gravity_vector(case)))
+    if ref.measure == "front_arrival":
+        data = [read_columns(p) for p in reference_files(case)]
+        z, t_exp = np.concatenate([d["Z"] for d in data]), np.concatenate([d["T"] for d in data])
+        reached = (z > 1.0) & (z <= np.max(value) / ref.length)
+        t_sim = front_arrival_times(t, value, ref.length, z[reached], g)
+        return float(np.sqrt(np.mean((t_sim - t_exp[reached]) ** 2))), t_sim
+    gauge = next(gg for gg in case.gauges if gg["name"] == ref.gauge)
+    expected = case.particles.rho0 * g * (fluid_depth(case) - gauge["position"][-1])
+    late = value[t > 0.5 * t[-1]]
+    return float(np.max(np.abs(late / expected - 1))), np.array([late.mean()])

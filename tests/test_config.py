@@ -382,3 +382,11 @@ def test_exponent_floats_are_numbers(tmp_path):
     path.write_text(text)
     case = load_case(path)
     assert case.time.dt == 5e-5 and case.time.max_steps == 3
+
+
+def test_sound_speed_coefficient_below_ten_is_refused():
+    """c0 = 10 sqrt(gH) is the smallest sound speed allowed (Monaghan's c0 >= 10 v_max)."""
+    case = ROOT / "cases" / "dam_break_2d.yaml"
+    load_case(case, ["physics.eos.c0_coefficient=10"])
+    with pytest.raises(CaseError, match=r"physics.eos.c0_coefficient = 9.5: must be a number >= 10"):
+        load_case(case, ["physics.eos.c0_coefficient=9.5"])

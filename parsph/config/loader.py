@@ -174,6 +174,9 @@ def _value(value, key: Key, dotted: str, dim):
         ok, what = isinstance(value, bool), "true or false"
     elif key.kind == "str":
         ok, what = isinstance(value, str), "a string"
+    elif key.kind == "strings":
+        ok = isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value)
+        what, out = "a list of strings", list(value) if ok else None
     elif key.kind == "choice":
         ok = any(value == c and type(value) is type(c) for c in key.choices)
         what = "one of " + ", ".join(map(str, key.choices))
@@ -235,6 +238,21 @@ def _check_box(out: dict, path: str):
         raise CaseError(f"{path}.min = {_show(lo)}: must be < {path}.max = {_show(hi)} in every component")
 
 
+def _check_reference(case: dict):
+    ref = case["reference"]
+    if ref["measure"] == "none":
+        return
+    wanted = {"front_arrival": "front", "hydrostatic_pressure": "pressure"}[ref["measure"]]
+    names = {g["name"]: g["type"] for g in case["gauges"]}
+    if names.get(ref["gauge"]) != wanted:
+        have = ", ".join(f"{n} ({t})" for n, t in names.items()) or "none"
+        raise CaseError(f"reference.gauge = {_show(ref['gauge'])}: must name a {wanted} gauge "
+                        f"for measure {ref['measure']} (gauges: {have})")
+    if ref["measure"] == "front_arrival" and (not ref["data"] or ref["length"] is None):
+        raise CaseError(f"reference.data = {_show(ref['data'])}: front_arrival needs data files "
+                        f"and reference.length")
+
+
 def _cross_check(case: dict):
     dim = case["dimension"]
     _check_box(case["domain"], "domain")
@@ -247,6 +265,7 @@ def _cross_check(case: dict):
     if len(band) != 2 or not 0 < band[0] < 1 < band[1]:
         raise CaseError(f"checks.density_band = {_show(band)}: must be [low, high] with "
                         f"0 < low < 1 < high (fractions of rho0)")
+    _check_reference(case)
     seen = {}
     for i, gauge in enumerate(case["gauges"]):
         here, name = f"gauges[{i}]", gauge["name"]
@@ -344,7 +363,8 @@ def load_case(path_or_dict, overrides=()) -> Case:
 
 
 _KIND_NAMES = {"float": "number", "int": "integer", "bool": "bool", "str": "string", "choice": "choice",
-               "vector": "vector", "floats": "list of numbers", "list": "list of tables"}
+               "vector": "vector", "floats": "list of numbers", "strings": "list of strings",
+               "list": "list of tables"}
 
 
 def _row(dotted: str, key: Key) -> str:

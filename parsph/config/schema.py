@@ -17,7 +17,8 @@ class Key:
     """One leaf key of the case file.
 
     kind: 'float', 'int', 'bool', 'str', 'choice', 'vector' (list of floats, length = dimension),
-          'floats' (list of floats, any length), 'list' (list of tables validated by `item`).
+          'floats' (list of floats, any length), 'strings' (list of strings), 'list' (list of
+          tables validated by `item`).
     """
     kind: str
     default: Any = REQUIRED
@@ -38,6 +39,8 @@ GEOMETRY_ITEM = {
     "fluid_box": {
         "min": Key("vector", doc="lower corner of the fluid block", unit="m"),
         "max": Key("vector", doc="upper corner of the fluid block", unit="m"),
+        "velocity": Key("vector", None, nullable=True, unit="m/s",
+                        doc="initial velocity of the block's particles; default at rest"),
     },
     "tank": {
         "min": Key("vector", doc="inner lower corner (floor and left/front walls start here)", unit="m"),
@@ -87,8 +90,9 @@ SCHEMA: dict = {
         "eos": {
             "gamma": Key("float", 7.0, doc="polytropic exponent of the Tait EOS (eq. 85); 1 allowed",
                          minimum=1.0),
-            "c0_coefficient": Key("float", 10.0, doc="c0 = coefficient * sqrt(g * depth), as DualSPHysics' coefsound",
-                                  minimum=0.0, exclusive_minimum=True),
+            "c0_coefficient": Key("float", 10.0, doc="c0 = coefficient * sqrt(g * depth), as DualSPHysics' "
+                                  "coefsound; at least 10 (Monaghan: c0 >= 10 v_max, v_max ~ sqrt(gH))",
+                                  minimum=10.0),
             "depth": Key("float", None, nullable=True, unit="m", minimum=0.0, exclusive_minimum=True,
                          doc="depth H in c0 and in eq. 89; default: height of the fluid"),
             "c0": Key("float", None, nullable=True, unit="m/s", minimum=0.0, exclusive_minimum=True,
@@ -159,6 +163,19 @@ SCHEMA: dict = {
                                                        "[low rho0, high rho0]"),
         "dt_floor": Key("float", 1e-3, minimum=0.0, exclusive_minimum=True,
                         doc="stop when dt falls below this fraction of cfl * h / c0"),
+    },
+    "reference": {
+        "measure": Key("choice", "none", choices=("none", "front_arrival", "hydrostatic_pressure"),
+                       doc="error of a run against reference data (tools/accuracy_cost.py): "
+                           "front_arrival: RMS of T(Z) against the data's (T, Z) points; "
+                           "hydrostatic_pressure: largest |p/(rho0 g (H - y)) - 1| of the gauge "
+                           "over the second half of the run"),
+        "gauge": Key("str", None, nullable=True, doc="the gauge the measure reads (a front or "
+                                                     "pressure gauge of `gauges`)"),
+        "data": Key("strings", [], doc="reference CSV files (T,Z columns, '#' lines cite the "
+                                       "source), relative to the case file"),
+        "length": Key("float", None, nullable=True, unit="m", minimum=0.0, exclusive_minimum=True,
+                      doc="front_arrival: the length a of Z = x/a and T = t sqrt(2g/a)"),
     },
     "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall, ...}", item=GEOMETRY_ITEM),
     "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure, name: ...}", item=GAUGE_ITEM),

@@ -65,10 +65,10 @@ def write_rows(path: Path, comm, group: str, datasets: dict, attrs: dict,
             _set_attrs(f, attrs)
     else:
         _write_serial(tmp, group, datasets, attrs)
-    comm.barrier()
+    comm.barrier()                   # every rank has closed the file: it is complete
     if comm.rank == 0:
         _publish(tmp, path)
-    comm.barrier()
+    comm.barrier()                   # on return the file exists, for every rank
 
 
 def _write_serial(tmp: Path, group: str, datasets: dict, attrs: dict) -> None:

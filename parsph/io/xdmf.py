@@ -28,6 +28,15 @@ def describe(path: Path) -> dict:
                              for name in grp}}
 
 
+def entry(file: str, time: float, n: int, dim: int) -> dict:
+    """The same as `describe` for a snapshot just written, without reading it back."""
+    float64, int64, int8 = ("f", 8), ("i", 8), ("i", 1)
+    kinds = {"position": ((n, dim),) + float64, "velocity": ((n, dim),) + float64,
+             "density": ((n,),) + float64, "pressure": ((n,),) + float64,
+             "mass": ((n,),) + float64, "id": ((n,),) + int64, "kind": ((n,),) + int8}
+    return {"file": file, "time": float(time), "datasets": kinds}
+
+
 def _item(entry: dict, name: str) -> str:
     shape, kind, size = entry["datasets"][name]
     dims = " ".join(str(s) for s in shape)

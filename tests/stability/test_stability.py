@@ -1,0 +1,97 @@
+"""Hard cases stay numerically stable (see `cases.py` for the set-ups and `parsph.stability` for
+the criteria): each runs to its end without NaN, without a particle leaving the domain or
+passing through a wall, with its density in band and its energy never above E0 + 1%.
+
+CI sizes run in ``make test``; ``--long`` adds the full sizes (a/40 and a/80 dam breaks, the
+1 m tank).  The 2-rank runs put a slab edge through the violent region: the edges are
+balanced by particle cost (then by measured times), so they cut the collapsing column, the
+patch; the test asserts that particles crossed the edge (migrated), i.e. that the flow
+went through it.  Clumping bound of the tensile patch: pairs closer than
+dp/2 (the lattice spacing is dp; the cubic spline's gradient peaks at 2h/3 = 0.87 dp, and the
+tensile instability collapses pairs well inside that) mean clumping.
+"""
+import pytest
+
+from parsph.kernels import KERNELS, MIN_STILL_WATER_HDX
+
+from ..mpi.conftest import mpirun
+from .cases import CASES
+from .scripts.watch import ROOT, verdict
+
+SCRIPT = ROOT / "tests" / "stability" / "scripts" / "watch.py"
+INTEGRATORS = ("predictor_corrector", "verlet")
+
+
+def check(result, record_verdict):
+    record_verdict(result.line())
+    assert result.stable, result.line()
+
+
+def kernel_params():
+    """Every kernel at its least stable h/dp; the two that have none are expected to fail."""
+    for kernel in sorted(KERNELS):
+        hdx = MIN_STILL_WATER_HDX[kernel]
+        marks = [] if hdx else [pytest.mark.xfail(strict=True, reason=(
+            f"{kernel}: spurious speed above 1% sqrt(gH) at every h/dp tried (1.3-2.0); "
+            "see parsph.kernels.MIN_STILL_WATER_HDX"))]
+        yield pytest.param(kernel, hdx or 1.3, marks=marks, id=kernel)
+
+
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+@pytest.mark.parametrize("kernel, hdx", list(kernel_params()))
+def test_hydrostatic_tank_every_kernel_and_integrator(kernel, hdx, integrator, record_verdict):
+    result, _ = verdict("hydrostatic", "ci", [f"physics.kernel={kernel}", f"particles.hdx={hdx}",
+                                              f"time.integrator={integrator}",
+                                              f"name=hydrostatic_{kernel}_hdx{hdx}_{integrator}"])
+    check(result, record_verdict)
+
+
+def test_wendland_at_the_cubic_spline_h_is_not_still():
+    """Why Wendland C2 needs h = 1.5 dp: at 1.3 dp its spurious speed breaks 1% sqrt(gH)."""
+    result, _ = verdict("hydrostatic", "ci", ["physics.kernel=wendland_c2", "particles.hdx=1.3"])
+    assert not result.stable and "speed" in result.line()
+
+
+@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
+def test_violent_cases(name, record_verdict):
+    result, _ = verdict(name, "ci")
+    check(result, record_verdict)
+
+
+@pytest.mark.mpi
+@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch",
+                                  "hydrostatic"])
+def test_violent_cases_on_two_ranks(name, record_verdict):
+    out = mpirun(2, [SCRIPT, name, "ci", f"name={name}_2_ranks"], timeout=600)
+    slabs, line = out.stdout.strip().splitlines()[-2:]
+    record_verdict(f"{line} [{slabs}]")
+    assert "STABLE" in line and "UNSTABLE" not in line, line
+    if name != "hydrostatic":                   # the flow crossed the slab edge
+        assert not slabs.endswith(" 0 particles migrated"), slabs
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("integrator", INTEGRATORS)
+@pytest.mark.parametrize("kernel, hdx", list(kernel_params()))
+def test_full_size_hydrostatic_tank(kernel, hdx, integrator, record_verdict):
+    result, _ = verdict("hydrostatic", "long", [f"physics.kernel={kernel}", f"particles.hdx={hdx}",
+                                                f"time.integrator={integrator}",
+                                                f"name=hydrostatic_1m_{kernel}_{integrator}"])
+    check(result, record_verdict)
+
+
+@pytest.mark.long
+@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
+def test_full_size_violent_cases(name, record_verdict):
+    result, _ = verdict(name, "long", [f"name={name}_full"])
+    check(result, record_verdict)
+
+
+@pytest.mark.long
+@pytest.mark.mpi
+@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
+def test_full_size_violent_cases_on_two_ranks(name, record_verdict):
+    out = mpirun(2, [SCRIPT, name, "long", f"name={name}_full_2_ranks"], timeout=3600)
+    slabs, line = out.stdout.strip().splitlines()[-2:]
+    record_verdict(f"{line} [{slabs}]")
+    assert "STABLE" in line and "UNSTABLE" not in line, line
