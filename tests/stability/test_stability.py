@@ -37,12 +37,16 @@ def kernel_params():
         yield pytest.param(kernel, hdx or 1.3, marks=marks, id=kernel)
 
 
+SIZES = ["ci", pytest.param("long", marks=pytest.mark.long)]
+
+
 @pytest.mark.parametrize("integrator", INTEGRATORS)
 @pytest.mark.parametrize("kernel, hdx", list(kernel_params()))
-def test_hydrostatic_tank_every_kernel_and_integrator(kernel, hdx, integrator, record_verdict):
-    result, _ = verdict("hydrostatic", "ci", [f"physics.kernel={kernel}", f"particles.hdx={hdx}",
+@pytest.mark.parametrize("size", SIZES)
+def test_hydrostatic_tank_every_kernel_and_integrator(size, kernel, hdx, integrator, record_verdict):
+    result, _ = verdict("hydrostatic", size, [f"physics.kernel={kernel}", f"particles.hdx={hdx}",
                                               f"time.integrator={integrator}",
-                                              f"name=hydrostatic_{kernel}_hdx{hdx}_{integrator}"])
+                                              f"name=hydrostatic_{size}_{kernel}_hdx{hdx}_{integrator}"])
     check(result, record_verdict)
 
 
@@ -53,45 +57,20 @@ def test_wendland_at_the_cubic_spline_h_is_not_still():
 
 
 @pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
-def test_violent_cases(name, record_verdict):
-    result, _ = verdict(name, "ci")
+@pytest.mark.parametrize("size", SIZES)
+def test_violent_cases(size, name, record_verdict):
+    result, _ = verdict(name, size, [f"name={name}_{size}"])
     check(result, record_verdict)
 
 
 @pytest.mark.mpi
 @pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch",
                                   "hydrostatic"])
-def test_violent_cases_on_two_ranks(name, record_verdict):
-    out = mpirun(2, [SCRIPT, name, "ci", f"name={name}_2_ranks"], timeout=600)
+@pytest.mark.parametrize("size", SIZES)
+def test_violent_cases_on_two_ranks(size, name, record_verdict):
+    out = mpirun(2, [SCRIPT, name, size, f"name={name}_{size}_2_ranks"], timeout=3600)
     slabs, line = out.stdout.strip().splitlines()[-2:]
     record_verdict(f"{line} [{slabs}]")
     assert "STABLE" in line and "UNSTABLE" not in line, line
     if name != "hydrostatic":                   # the flow crossed the slab edge
         assert not slabs.endswith(" 0 particles migrated"), slabs
-
-
-@pytest.mark.long
-@pytest.mark.parametrize("integrator", INTEGRATORS)
-@pytest.mark.parametrize("kernel, hdx", list(kernel_params()))
-def test_full_size_hydrostatic_tank(kernel, hdx, integrator, record_verdict):
-    result, _ = verdict("hydrostatic", "long", [f"physics.kernel={kernel}", f"particles.hdx={hdx}",
-                                                f"time.integrator={integrator}",
-                                                f"name=hydrostatic_1m_{kernel}_{integrator}"])
-    check(result, record_verdict)
-
-
-@pytest.mark.long
-@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
-def test_full_size_violent_cases(name, record_verdict):
-    result, _ = verdict(name, "long", [f"name={name}_full"])
-    check(result, record_verdict)
-
-
-@pytest.mark.long
-@pytest.mark.mpi
-@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
-def test_full_size_violent_cases_on_two_ranks(name, record_verdict):
-    out = mpirun(2, [SCRIPT, name, "long", f"name={name}_full_2_ranks"], timeout=3600)
-    slabs, line = out.stdout.strip().splitlines()[-2:]
-    record_verdict(f"{line} [{slabs}]")
-    assert "STABLE" in line and "UNSTABLE" not in line, line
