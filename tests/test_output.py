@@ -163,3 +163,23 @@ def test_run_that_blows_up_raises_and_keeps_snapshots(tmp_path, run):
     t, _ = read_gauge(out / "gauges" / "p_bed.csv")        # gauge files are closed and readable
     assert len(t) == bad.step_no and math.isclose(t[0], 0.0)
     assert not list(out.rglob("*.tmp"))
+
+
+def test_progress_plain_lines_off_a_terminal(tmp_path, capsys, monkeypatch):
+    """Off a terminal (CI, batch): plain lines with simulated time, steps/s, particle-steps/s."""
+    import re
+
+    from parsph import run_report
+    monkeypatch.setattr(run_report, "LOG_EVERY", 0.0)
+    parsph.Simulation(parsph.load_case(CASE, ["time.max_steps=3"]), output=tmp_path).run()
+    out = capsys.readouterr().out
+    assert re.search(r"\[parsph\] t = \S+/1 s  step \d+  dt = \S+ s  [\d.]+ steps/s  \S+ "
+                     r"particle-steps/s  ETA \d+ s", out), out
+
+
+def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):
+    import sys
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    parsph.Simulation(parsph.load_case(CASE, ["time.max_steps=3"]), output=tmp_path).run()
+    err = capsys.readouterr().err
+    assert "[parsph]" in err and "t = " in err and "/1 s" in err and "%|" in err, err
