@@ -61,7 +61,7 @@ def read_columns(path: Path) -> dict:
 def case_error(case, run_dir) -> tuple[float, np.ndarray]:
     """The run's error by the case's ``reference`` measure, and the simulated numbers it compares
     (for self-convergence): front_arrival: RMS over the data's (T, Z) points reached in the run
-    of T_sim(Z) - T (dimensionless), with T_sim at each Z; hydrostatic_pressure: the largest
+    of T_sim(Z) - T (dimensionless), with T_sim at every data point (NaN where not reached); hydrostatic_pressure: the largest
     |p / (rho0 g (H - y)) - 1| of the gauge over the second half of the run, with the gauge's
     late mean pressure."""
     from .io.tables import read_gauge
@@ -73,8 +73,9 @@ def case_error(case, run_dir) -> tuple[float, np.ndarray]:
         data = [read_columns(p) for p in reference_files(case)]
         z, t_exp = np.concatenate([d["Z"] for d in data]), np.concatenate([d["T"] for d in data])
         reached = (z > 1.0) & (z <= np.max(value) / ref.length)
-        t_sim = front_arrival_times(t, value, ref.length, z[reached], g)
-        return float(np.sqrt(np.mean((t_sim - t_exp[reached]) ** 2))), t_sim
+        t_sim = np.full(len(z), np.nan)              # NaN at the data points not reached
+        t_sim[reached] = front_arrival_times(t, value, ref.length, z[reached], g)
+        return float(np.sqrt(np.mean((t_sim[reached] - t_exp[reached]) ** 2))), t_sim
     gauge = next(gg for gg in case.gauges if gg["name"] == ref.gauge)
     expected = case.particles.rho0 * g * (fluid_depth(case) - gauge["position"][-1])
     late = value[t > 0.5 * t[-1]]

@@ -82,8 +82,8 @@ def convergence(rows: list[dict], vary: dict, values: dict) -> list[str]:
         self_orders = []
         for a, b, c in zip(group, group[1:], group[2:]):
             va, vb, vc = (values[r["run"]] for r in (a, b, c))
-            n = min(len(va), len(vb), len(vc))
-            d1, d2 = np.linalg.norm(vb[:n] - va[:n]), np.linalg.norm(vc[:n] - vb[:n])
+            both = np.isfinite(va) & np.isfinite(vb) & np.isfinite(vc)     # reached by all three
+            d1, d2 = np.linalg.norm((vb - va)[both]), np.linalg.norm((vc - vb)[both])
             ratio = float(a[DP]) / float(b[DP])
             self_orders.append(math.log(d1 / d2) / math.log(ratio) if d1 > 0 and d2 > 0 else math.nan)
         label = ", ".join(f"{k}={v}" for k, v in zip(others, key)) or "all"

@@ -159,8 +159,9 @@ SCHEMA: dict = {
         "checkpoints_kept": Key("int", 2, minimum=1, doc="newest checkpoints kept on disk"),
     },
     "checks": {
-        "density_band": Key("floats", [0.8, 1.25], doc="[low, high]: stop when any density leaves "
-                                                       "[low rho0, high rho0]"),
+        "density_band": Key("floats", [0.7, 1.3], doc="[low, high]: stop when any density leaves "
+                                                     "[low rho0, high rho0] (DualSPHysics' RhopOut "
+                                                     "limits 700 and 1300 kg/m^3 for water)"),
         "dt_floor": Key("float", 1e-3, minimum=0.0, exclusive_minimum=True,
                         doc="stop when dt falls below this fraction of cfl * h / c0"),
     },

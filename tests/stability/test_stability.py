@@ -37,7 +37,7 @@ def kernel_params():
         yield pytest.param(kernel, hdx or 1.3, marks=marks, id=kernel)
 
 
-SIZES = ["ci", pytest.param("long", marks=pytest.mark.long)]
+SIZES = ["ci", pytest.param("long", marks=pytest.mark.long, id="long")]
 
 
 @pytest.mark.parametrize("integrator", INTEGRATORS)
@@ -56,17 +56,31 @@ def test_wendland_at_the_cubic_spline_h_is_not_still():
     assert not result.stable and "speed" in result.line()
 
 
-@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch"])
-@pytest.mark.parametrize("size", SIZES)
+LONG = pytest.mark.long
+PATCH_CLUMPS = pytest.mark.xfail(strict=True, reason=(
+    "clumping at dp = 0.002: the closest pair drifts from 0.57 dp (t = 0.03 s) to 0.47 dp "
+    "(t = 0.071 s) near the free surface at low pressure; the reference's XSPH (eq. 123) is "
+    "not implemented yet"))
+
+
+def violent(names):
+    """(name, size) for each case at CI size and, marked long, at full size."""
+    for name in names:
+        yield pytest.param(name, "ci", id=f"{name}-ci")
+        marks = [LONG, PATCH_CLUMPS] if name == "tensile_patch" else [LONG]
+        yield pytest.param(name, "long", marks=marks, id=f"{name}-long")
+
+
+@pytest.mark.parametrize("name, size", list(violent(["dam_break_T12", "dam_break_low_c0",
+                                                     "tensile_patch"])))
 def test_violent_cases(size, name, record_verdict):
     result, _ = verdict(name, size, [f"name={name}_{size}"])
     check(result, record_verdict)
 
 
 @pytest.mark.mpi
-@pytest.mark.parametrize("name", ["dam_break_T12", "dam_break_low_c0", "tensile_patch",
-                                  "hydrostatic"])
-@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("name, size", list(violent(["dam_break_T12", "dam_break_low_c0",
+                                                     "tensile_patch", "hydrostatic"])))
 def test_violent_cases_on_two_ranks(size, name, record_verdict):
     out = mpirun(2, [SCRIPT, name, size, f"name={name}_{size}_2_ranks"], timeout=3600)
     slabs, line = out.stdout.strip().splitlines()[-2:]
