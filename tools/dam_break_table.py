@@ -19,17 +19,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 import parsph  # noqa: E402
 from parsph.io.tables import read_gauge  # noqa: E402
-from parsph.validation import experimental_band, front_arrival_times  # noqa: E402
+from parsph.validation import experimental_band, front_arrival_times, read_columns  # noqa: E402
 
 A = 0.05715
 Z_LEVELS = [1.5, 2.0, 2.5, 3.0, 3.5]
-
-
-def read_csv(path):
-    rows = [r for r in pathlib.Path(path).read_text().splitlines() if r and not r.startswith("#")]
-    cols = rows[0].split(",")
-    vals = np.array([[float(v) for v in r.split(",")] for r in rows[1:]])
-    return {c: vals[:, k] for k, c in enumerate(cols)}
 
 
 def main():
@@ -44,7 +37,7 @@ def main():
     with tempfile.TemporaryDirectory() as out:
         s = parsph.Simulation(case, output=out, quiet=True).run()
         t, x = read_gauge(pathlib.Path(out) / "gauges" / "front.csv")
-    data = [read_csv(p) for p in sorted(glob.glob(f"{args.data}/mm1952_front_n2_2_*.csv"))]
+    data = [read_columns(p) for p in sorted(glob.glob(f"{args.data}/mm1952_front_n2_2_*.csv"))]
     arrival = front_arrival_times(t, x, A, Z_LEVELS)
     exp = experimental_band(data, Z_LEVELS, widen=0.0)
     band = experimental_band(data, Z_LEVELS, widen=0.1)
