@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 from .interpolate.particles import sample
-from .io.snapshots import FIELDS, read_snapshot_rows, snapshot_files, snapshot_path, snapshot_size
+from .io.snapshots import FIELDS, read_snapshot_rows, snapshot_files, snapshot_header, snapshot_path
 from .io.tables import write_probe_csv
 from .kernels import get_kernel
 from .particles import FLUID
@@ -46,14 +46,14 @@ def grid_points(spec: str) -> np.ndarray:
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(a))
 
 
-def _nearby_rows(path: Path, field: str, points: np.ndarray, reach: float, comm) -> tuple[dict, dict]:
-    """This rank's block of the snapshot, reduced to fluid rows within reach of the points."""
-    n = snapshot_size(path)
+def _nearby_rows(path: Path, n: int, field: str, points: np.ndarray, reach: float, comm) -> dict:
+    """This rank's block of the snapshot's ``n`` rows, reduced to fluid rows within reach of
+    the points."""
     start, stop = n * comm.rank // comm.size, n * (comm.rank + 1) // comm.size
-    rows, attrs = read_snapshot_rows(path, NEEDED + (field,), start, stop)
+    rows = read_snapshot_rows(path, NEEDED + (field,), start, stop)
     lo, hi = points.min(axis=0) - reach, points.max(axis=0) + reach
     keep = (rows["kind"] == FLUID) & np.all((rows["position"] >= lo) & (rows["position"] <= hi), axis=1)
-    return {k: v[keep] for k, v in rows.items()}, attrs
+    return {k: v[keep] for k, v in rows.items()}
 
 
 def run_kernel(attrs: dict) -> str:
@@ -77,11 +77,11 @@ def probe(run_dir, points: np.ndarray, field: str, method: str, output, comm,
     coords = ["x", "y", "z"][:dim]
     table, columns = [], None
     for path in files:
-        attrs0 = read_snapshot_rows(path, (), 0, 0)[1]
-        if int(attrs0["dimension"]) != dim:
-            raise ValueError(f"probe points have {dim} coordinates; {path} is {attrs0['dimension']}D")
-        h, kernel = float(attrs0["h"]), get_kernel(run_kernel(attrs0))
-        rows, attrs = _nearby_rows(path, field, points, kernel.support * h, comm)
+        attrs, n = snapshot_header(path)
+        if int(attrs["dimension"]) != dim:
+            raise ValueError(f"probe points have {dim} coordinates; {path} is {attrs['dimension']}D")
+        h, kernel = float(attrs["h"]), get_kernel(run_kernel(attrs))
+        rows = _nearby_rows(path, n, field, points, kernel.support * h, comm)
         parts = comm.gather(rows)
         if comm.rank != 0:
             continue

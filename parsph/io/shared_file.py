@@ -93,8 +93,3 @@ def _publish(tmp: Path, path: Path) -> None:
         os.close(fd)
     os.replace(tmp, path)
 
-
-def read_attrs(path: Path) -> dict:
-    """The root attributes of an HDF5 file (bytes decoded to str)."""
-    with h5py.File(path, "r") as f:
-        return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}

@@ -41,24 +41,24 @@ def write_snapshot(path: Path, comm, fields: dict, attrs: dict, use_mpio: bool |
                attrs, use_mpio)
 
 
+def _attrs(f) -> dict:
+    return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+
+
 def read_snapshot(path: Path) -> tuple[dict, dict]:
     """(fields by output name, attributes) of one snapshot."""
     with h5py.File(path, "r") as f:
-        data = {name: f["particles"][name][...] for name in f["particles"]}
-        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-    return data, attrs
+        return {name: f["particles"][name][...] for name in f["particles"]}, _attrs(f)
 
 
-def read_snapshot_rows(path: Path, names, start: int, stop: int) -> tuple[dict, dict]:
-    """Rows [start, stop) of the datasets ``names`` of one snapshot, and its attributes (each
-    rank of ``parsph probe`` reads its own block)."""
+def snapshot_header(path: Path) -> tuple[dict, int]:
+    """(attributes, particle count) of one snapshot, without reading its rows."""
     with h5py.File(path, "r") as f:
-        data = {name: f["particles"][name][start:stop] for name in names}
-        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-    return data, attrs
+        return _attrs(f), len(f["particles/id"])
 
 
-def snapshot_size(path: Path) -> int:
+def read_snapshot_rows(path: Path, names, start: int, stop: int) -> dict:
+    """Rows [start, stop) of the datasets ``names`` of one snapshot (each rank of ``parsph
+    probe`` reads its own block)."""
     with h5py.File(path, "r") as f:
-        return len(f["particles/id"])
-
+        return {name: f["particles"][name][start:stop] for name in names}
