@@ -4,9 +4,9 @@ passing through a wall, with its density in band and its energy never above E0 +
 
 CI sizes run in ``make test``; ``--long`` adds the full sizes (a/40 and a/80 dam breaks, the
 1 m tank).  The 2-rank runs put a slab edge through the violent region: the edges are
-balanced by particle cost (then by measured times), so they cut the collapsing column, the
-patch; the test asserts that particles crossed the edge (migrated), i.e. that the flow
-went through it.  Clumping bound of the tensile patch: pairs closer than
+balanced by particle cost (then by measured times), so they cut the collapsing column and
+the patch; for the dam breaks the test asserts that particles crossed the edge (migrated),
+for the patch that the edge lies inside it (its halves move away from the edge).  Clumping bound of the tensile patch: pairs closer than
 dp/2 (the lattice spacing is dp; the cubic spline's gradient peaks at 2h/3 = 0.87 dp, and the
 tensile instability collapses pairs well inside that) mean clumping.
 """
@@ -86,5 +86,8 @@ def test_violent_cases_on_two_ranks(size, name, record_verdict):
     slabs, line = out.stdout.strip().splitlines()[-2:]
     record_verdict(f"{line} [{slabs}]")
     assert "STABLE" in line and "UNSTABLE" not in line, line
-    if name != "hydrostatic":                   # the flow crossed the slab edge
+    if name.startswith("dam_break"):            # the surge crossed the slab edge
         assert not slabs.endswith(" 0 particles migrated"), slabs
+    if name == "tensile_patch":                 # the edge cuts the patch (its halves move
+        edge = float(slabs.split(",")[1])       # apart from it, so none need cross it)
+        assert 0.0 < edge < 0.1, slabs
