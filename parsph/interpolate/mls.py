@@ -21,6 +21,19 @@ below `SINGULAR_TOL` times A's diagonal entry (only an A with condition number a
 `undefined` (mask) and `n_undefined` describe the last call, and a RuntimeWarning gives the count.
 Duplicate nodes raise ValueError (two values at one place are ambiguous data).
 
+Safeguard (opt-in, `safeguard=True`, for gauges): a point falls back from degree d to d-1, ...,
+0 (Shepard, a convex combination) while its moment matrix is ill-conditioned or its value leaves
+[min, max] of the values of the nodes within reach (per field; one degree per point, the highest
+every field passes).  Ill-conditioned: a Cholesky pivot ratio s_j / A_jj (the squared sine of the
+weighted angle between p_j and the earlier terms: free of scale and units) below CONDITION_TOL =
+1e-2.  For a linear basis it is 1 / (1 + (offset / spread)^2): the point lies ~10 weighted standard
+deviations off its nodes' centroid (or they are nearly collinear) and extrapolation amplifies their
+noise ~10-fold.  On a lattice (h = 1.3 dp, cubic) the smallest ratio is >= 0.93 (linear) and 0.39
+(quadratic) inside with jitter <= 0.3 dp; 0.23 / 8e-5 on the fluid's edge (a wall gauge keeps its
+linear fit); 5e-5 (linear) 1.5 dp beyond the last layer.  Results are clipped to the range (values
+beyond it by more than RANGE_TOL relative fall back), NaN only with no node in reach; `reached`
+(degree per point, -1 where NaN) and `fallbacks` (points below `degree`) describe the last call.
+
 The loop over evaluation points is numba: nodes are binned in the project's cell grid
 (`parsph.neighbours.build_grid`), each point gathers the 3^d cells around it.
 """
@@ -44,6 +57,8 @@ from ..neighbours import build_grid, cell_of
 # inside their support (zero beyond it).
 # Reference slip: eq. 24 drops the factor 2 of dE/da = 2 (A a - B u) (harmless: it equals 0).
 SINGULAR_TOL = 1e-10
+CONDITION_TOL = 1e-2      # safeguard: smallest accepted pivot ratio s_j / A_jj (module doc)
+RANGE_TOL = 1e-12         # safeguard: round-off slack beyond the nodes' range, relative
 _OK, _NO_NODE, _SINGULAR = 0, 1, 2
 
 
@@ -64,17 +79,18 @@ def _fill_basis(p, dx, dim, degree):
 
 
 @nb.njit(inline="always")
-def _first_column_of_inverse(a, lower_diag, c, m, tol):
-    """c = A^-1 e_0 by Cholesky A = L L^T; False if a pivot is below tol * A_jj.
+def _cholesky(a, lower_diag, m, tol):
+    """Factor A = L L^T; the number of leading pivots above tol * A_jj (m if all are).
 
-    Reads A from the upper triangle of `a` (diagonal included) and writes L below it.
+    Reads A from the upper triangle of `a` (diagonal included) and writes L below it, stopping at
+    the first small pivot.  L's leading k x k block factors A's leading block (a lower degree).
     """
     for j in range(m):
         s = a[j, j]
         for k in range(j):
             s -= a[j, k] * a[j, k]
         if not s > tol * a[j, j]:
-            return False
+            return j
         ljj = np.sqrt(s)
         lower_diag[j] = ljj
         for i in range(j + 1, m):
@@ -82,6 +98,12 @@ def _first_column_of_inverse(a, lower_diag, c, m, tol):
             for k in range(j):
                 t -= a[i, k] * a[j, k]
             a[i, j] = t / ljj
+    return m
+
+
+@nb.njit(inline="always")
+def _first_column_of_inverse(a, lower_diag, c, m):
+    """c = A^-1 e_0 for A's leading m x m block, from the factor `_cholesky` left in `a`."""
     for i in range(m):                     # L y = e_0
         t = 1.0 if i == 0 else 0.0
         for k in range(i):
@@ -92,7 +114,6 @@ def _first_column_of_inverse(a, lower_diag, c, m, tol):
         for k in range(i + 1, m):
             t -= a[k, i] * c[k]
         c[i] = t / lower_diag[i]
-    return True
 
 
 @cache
@@ -103,10 +124,12 @@ def _evaluator(shape_fn):
     """
 
     @nb.njit(error_model="numpy")
-    def evaluate(points, nodes, values, inv_h, w_scale, support, inv_length, degree, tol,
-                 origin, cshape, cell_start, cell_size, out, status):
+    def evaluate(points, nodes, values, inv_h, w_scale, support, inv_length, degree, guard,
+                 tol, origin, cshape, cell_start, cell_size, out, status, reached):
+        """`degree` only, or with `guard` (the safeguard) each degree down to 0 in turn."""
         dim = nodes.shape[1]
         nfield = values.shape[1]
+        lowest = 0 if guard else degree
         m = 1
         for k in range(degree):
             m = m * (dim + k + 1) // (k + 1)           # C(dim + degree, degree) basis terms
@@ -116,6 +139,8 @@ def _evaluator(shape_fn):
         c = np.zeros(m)
         lower_diag = np.zeros(m)
         dx = np.zeros(dim)
+        lo = np.zeros(nfield)
+        hi = np.zeros(nfield)
         inv_size = 1.0 / cell_size
         for i in range(points.shape[0]):
             for r in range(m):
@@ -123,6 +148,8 @@ def _evaluator(shape_fn):
                     amat[r, col] = 0.0
                 for f in range(nfield):
                     bmat[r, f] = 0.0
+            lo[:] = np.inf
+            hi[:] = -np.inf
             c0, c1, c2 = cell_of(points, i, origin, inv_size, cshape)
             for oz in range(max(c2 - 1, 0), min(c2 + 2, cshape[2])):
                 for oy in range(max(c1 - 1, 0), min(c1 + 2, cshape[1])):
@@ -146,20 +173,45 @@ def _evaluator(shape_fn):
                                     amat[r, col] += wp * p[col]
                                 for f in range(nfield):
                                     bmat[r, f] += wp * values[j, f]
+                            if guard:
+                                for f in range(nfield):
+                                    lo[f] = min(lo[f], values[j, f])
+                                    hi[f] = max(hi[f], values[j, f])
+            status[i] = _SINGULAR
+            reached[i] = -1
             if not amat[0, 0] > 0.0:
                 status[i] = _NO_NODE
-            elif not _first_column_of_inverse(amat, lower_diag, c, m, tol):
-                status[i] = _SINGULAR
             else:
-                status[i] = _OK
+                good = _cholesky(amat, lower_diag, m, tol)
+                for k in range(degree, lowest - 1, -1):
+                    mk = 1
+                    for t in range(k):
+                        mk = mk * (dim + t + 1) // (t + 1)
+                    if mk > good:
+                        continue
+                    _first_column_of_inverse(amat, lower_diag, c, mk)
+                    inside = True
+                    for f in range(nfield):
+                        s = 0.0
+                        for r in range(mk):
+                            s += c[r] * bmat[r, f]
+                        out[i, f] = s
+                        if guard:
+                            slack = RANGE_TOL * max(abs(lo[f]), abs(hi[f]))
+                            inside = inside and lo[f] - slack <= s <= hi[f] + slack
+                    if inside or k == 0:           # Shepard: within range but for round-off
+                        status[i] = _OK
+                        reached[i] = k
+                        break
+            if status[i] != _OK:
                 for f in range(nfield):
-                    s = 0.0
-                    for r in range(m):
-                        s += c[r] * bmat[r, f]
-                    out[i, f] = s
-                continue
-            for f in range(nfield):
-                out[i, f] = np.nan
+                    out[i, f] = np.nan
+            elif guard:
+                for f in range(nfield):            # clip round-off (NaN values stay NaN)
+                    if out[i, f] < lo[f]:
+                        out[i, f] = lo[f]
+                    elif out[i, f] > hi[f]:
+                        out[i, f] = hi[f]
 
     return evaluate
 
@@ -182,10 +234,12 @@ class MLS:
     nodes (n,) or (n, d), d = 1..3; values (n,) or (n, k) (k fields at once); h scalar or (n,)
     (per node); `kernel` names the weight's shape (parsph.kernels).  Calling with points
     (..., d) returns (...) or (..., k) (in 1D also points (...), a trailing axis of length 1
-    being the coordinate); see the module doc for NaN points.
+    being the coordinate); see the module doc for NaN points.  `safeguard`: fall back to lower
+    degrees where the fit is ill-conditioned or leaves the neighbours' range (module doc).
     """
 
-    def __init__(self, nodes, values, h, degree: int = 1, kernel: str = "cubic"):
+    def __init__(self, nodes, values, h, degree: int = 1, kernel: str = "cubic",
+                 safeguard: bool = False):
         nodes = np.asarray(nodes, dtype=np.float64)
         nodes = nodes[:, None] if nodes.ndim == 1 else nodes
         if nodes.ndim != 2 or not 1 <= nodes.shape[1] <= 3 or len(nodes) == 0:
@@ -207,12 +261,15 @@ class MLS:
             raise ValueError(f"degree must be 0 (Shepard), 1 or 2, got {degree!r}")
         self.kernel = get_kernel(kernel)
         self.degree = int(degree)
+        self.safeguard = bool(safeguard)
         self.dim = nodes.shape[1]
         self.n_basis = comb(self.dim + self.degree, self.degree)
         self._field_shape = values.shape[1:]
         self._evaluate = _evaluator(self.kernel.shape)
         self.undefined = np.zeros(0, dtype=bool)
         self.n_undefined = 0
+        self.reached = np.zeros(0, dtype=np.int8)
+        self.fallbacks = 0
         # Cells at least one support wide (each point's nodes lie in its 3^d block), and no more
         # than ~4 n cells, so sparse or stretched node sets do not allocate a huge grid.
         reach = self.kernel.support * float(h.max())
@@ -239,12 +296,16 @@ class MLS:
         flat = np.ascontiguousarray(flat)
         out = np.empty((len(flat), self._values.shape[1]))
         status = np.empty(len(flat), dtype=np.int8)
+        reached = np.empty(len(flat), dtype=np.int8)
         g = self._grid
         self._evaluate(flat, self._nodes, self._values, self._inv_h, self._w_scale,
-                       self.kernel.support, self._inv_length, self.degree, SINGULAR_TOL,
-                       g.origin, g.shape, g.cell_start[0], g.size, out, status)
+                       self.kernel.support, self._inv_length, self.degree, self.safeguard,
+                       CONDITION_TOL if self.safeguard else SINGULAR_TOL,
+                       g.origin, g.shape, g.cell_start[0], g.size, out, status, reached)
         self.undefined = (status != _OK).reshape(batch)
         self.n_undefined = int(self.undefined.sum())
+        self.reached = reached.reshape(batch)
+        self.fallbacks = int(np.sum((reached >= 0) & (reached < self.degree)))
         if self.n_undefined:
             warnings.warn(
                 f"MLS: {self.n_undefined} of {len(flat)} points are NaN: "
