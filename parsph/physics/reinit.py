@@ -18,45 +18,10 @@ from functools import lru_cache
 import numba as nb
 import numpy as np
 
+from ..interpolate.corrected import solve_small
 from ..kernels import get_kernel
 from ..neighbours import cell_of
 from ..particles import FLUID
-
-
-@nb.njit(inline="always")
-def _solve_first_row(a, nb_):
-    """First column of A^-1 (i.e. A^-1 e_1) by Gaussian elimination with partial pivoting.
-
-    Returns (ok, b) with ok False when A is numerically singular.
-    """
-    rhs = np.zeros(nb_)
-    rhs[0] = 1.0
-    scale = 0.0
-    for r in range(nb_):
-        for c in range(nb_):
-            scale = max(scale, abs(a[r, c]))
-    for col in range(nb_):
-        piv = col
-        for r in range(col + 1, nb_):
-            if abs(a[r, col]) > abs(a[piv, col]):
-                piv = r
-        if abs(a[piv, col]) <= 1e-12 * scale:
-            return False, rhs
-        if piv != col:
-            for c in range(nb_):
-                a[col, c], a[piv, c] = a[piv, c], a[col, c]
-            rhs[col], rhs[piv] = rhs[piv], rhs[col]
-        for r in range(col + 1, nb_):
-            f = a[r, col] / a[col, col]
-            for c in range(col, nb_):
-                a[r, c] -= f * a[col, c]
-            rhs[r] -= f * rhs[col]
-    for r in range(nb_ - 1, -1, -1):
-        s = rhs[r]
-        for c in range(r + 1, nb_):
-            s -= a[r, c] * rhs[c]
-        rhs[r] = s / a[r, r]
-    return True, rhs
 
 
 @lru_cache(maxsize=None)
@@ -79,6 +44,7 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
         inv_size = 1.0 / cell_size
         amat = np.zeros((nbasis, nbasis))
         p = np.zeros(nbasis)
+        b = np.zeros(nbasis)
         for i in range(n_update):
             if kind[i] != FLUID:
                 continue
@@ -88,8 +54,9 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
             amat[:] = 0.0
             for pass_no in range(2 if mls else 1):
                 if pass_no == 1:
-                    ok, b = _solve_first_row(amat, nbasis)
-                    if not ok:
+                    b[:] = 0.0
+                    b[0] = 1.0          # b = A^-1 e_1
+                    if solve_small(amat, b, nbasis) == 0.0:
                         break
                     num = 0.0
                 for oz in range(max(c2 - 1, 0), min(c2 + 2, shape[2])):
