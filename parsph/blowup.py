@@ -31,3 +31,21 @@ def local_problem(own, rho0: float, domain_min, domain_max, periodic_axes, densi
                 f"has rho = {own.rho[i]:.6g} kg/m^3 = {ratio[i]:.4g} rho0, outside "
                 f"checks.density_band = [{low:g}, {high:g}] {where}")
     return ""
+
+
+def largest_acceleration(own) -> tuple:
+    """(|a|, id, x) of the rows' particle with the largest acceleration ((-1, -1, []) if none)."""
+    if not own.n:
+        return -1.0, -1, []
+    acc = np.sqrt(np.einsum("ij,ij->i", own.a, own.a))
+    i = int(np.argmax(acc))
+    return float(acc[i]), int(own.id[i]), own.x[i].tolist()
+
+
+def collapse_message(dt: float, floor: float, dt_floor: float, worst: tuple, step: int,
+                     t: float) -> str:
+    """The time step fell below the floor: the diagnosis naming the ``worst`` particle."""
+    return (f"time step collapsed: dt = {dt:.3g} s < floor {floor:.3g} s "
+            f"(checks.dt_floor = {dt_floor:g} of cfl h/c0); largest "
+            f"acceleration |a| = {worst[0]:.3g} m/s^2 at particle id {worst[1]}, "
+            f"x = {worst[2]}, step {step}, t = {t:.6g} s")

@@ -175,6 +175,7 @@ def _checkpoint(sim, schedule: Schedule, writer, every: float) -> None:
     schedule.next_checkpoint = (int(sim.t / every + 1e-9) + 1) * every
     if writer:
         writer.flush()
+    sim.refresh_walls()
     own = sim.ps.owned()
     write_checkpoint(sim.output, sim.comm, sim.step_no, dict(own.fields),
                      {"simulation": sim.state(), "schedule": asdict(schedule)},

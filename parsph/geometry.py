@@ -167,7 +167,7 @@ def _slope_frame(item):
 
 def _slope_rows(item, dp, layout, layers):
     """The rows of a slope's particles as (depth below the bed, offsets along it, offsets
-    across it): `layers` rows dp apart from dp/2 deep (lattice), Dalrymple & Knio's two
+    across it): `layers` rows dp apart from dp/2 deep (lattice, mdbc), Dalrymple & Knio's two
     staggered rows (sec. 3.8), or one row on the bed every dp/2, ends included (Monaghan-Kos)."""
     _, _, _, length, width = _slope_frame(item)
     dim = len(item["start"])
@@ -175,7 +175,7 @@ def _slope_rows(item, dp, layout, layers):
         spacing = SURFACE_SPACING * dp
         rows = [(0.0, spacing, 0.0)]
     else:
-        rows = [(0.5 + r, dp, 0.5) for r in range(layers)] if layout == "lattice" else \
+        rows = [(0.5 + r, dp, 0.5) for r in range(layers)] if layout != "staggered" else \
             [(0.5, dp, 0.5), (1.5, dp, 0.0)]
     return [(depth * dp, _axis_points(0.0, length, step, offset),
              _axis_points(0.0, width, step, offset) if dim == 3 else np.zeros(1))

@@ -8,7 +8,8 @@ import time
 from .particles import BOUNDARY, FLUID
 
 TIMERS = ("neighbours", "halo", "migration", "forces", "integration", "io")
-COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances", "checkpoints")
+COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances", "checkpoints",
+            "mdbc_shepard", "mls_fallbacks")
 LOG_EVERY = 5.0      # seconds between progress lines
 
 
@@ -97,6 +98,9 @@ class RunReport:
                                     if c[k]} if steps else {},
                 "rebuilds": c["rebuilds"], "migrated": comm.allreduce(c["migrated"]),
                 "rebalances": c["rebalances"], "checkpoints": c["checkpoints"],
+                # mDBC ghosts and MLS or wall gauge points whose moment matrix was near-singular
+                "mdbc_shepard_rows": comm.allreduce(c["mdbc_shepard"]),
+                "gauge_fallbacks": comm.allreduce(c["mls_fallbacks"]),
                 "time_split_seconds": split,
                 "forces_seconds_per_rank": comm.allgather(t["forces"]),
                 "snapshots": n_snap, "h": sim.const.h, "c0": sim.const.c0,

@@ -11,6 +11,7 @@ from .config import CaseError
 from .kernels import get_kernel
 from .particles import BOUNDARY, FLUID, ParticleSet
 from .physics.eos import hydrostatic_density, sound_speed_at_rest, tait_b
+from .wall_surface import ghost_frame
 
 
 @dataclass(frozen=True)
@@ -207,11 +208,15 @@ def build_particles(case) -> tuple[ParticleSet, Constants]:
     ps.add("phimax", np.zeros(len(x)))
     if bnd.layout == "monaghan_kos":
         ps.add("wall_normal", wall_normal)
+    if bnd.layout == "mdbc":        # each boundary particle's ghost point (`physics.mdbc`)
+        wall_normal, distance = ghost_frame(case.geometry, x, kind, item_of, dp, bnd.layers)
+        ps.add("wall_normal", wall_normal)
+        ps.add("wall_distance", distance)
     if motions:     # what `parsph.motion.kinematics.Bodies.place` reads
         from .motion.case import body_labels
         ps.add("body", body_labels(case, item_of))
         ps.add("x_ref", x.copy())
-        if bnd.layout == "monaghan_kos":
+        if bnd.layout in ("monaghan_kos", "mdbc"):
             ps.add("normal_ref", wall_normal.copy())
     return ps, c
 
@@ -225,7 +230,19 @@ def estimate(case) -> dict:
     return {"n_fluid": ps.count(FLUID), "n_boundary": ps.count(BOUNDARY), "h": c.h,
             "support": c.support, "c0": c.c0, "B": c.b, "depth": c.depth, "dt_estimate": dt,
             "steps_estimate": steps, "domain_min": c.domain_min, "domain_max": c.domain_max,
-            "memory_estimate_bytes": ps.n * bytes_per_particle(c.dim), "bodies": _bodies(case, ps)}
+            "memory_estimate_bytes": ps.n * bytes_per_particle(c.dim), "bodies": _bodies(case, ps),
+            "wall_gauges": _wall_gauges(case)}
+
+
+def _wall_gauges(case) -> list[str]:
+    """A line per pressure gauge on or in a wall: where it reads (`parsph.gauges.on_walls`)."""
+    from .gauges import on_walls
+    from .motion.case import moving_items
+    placed = on_walls(case.gauges, case.geometry, case.particles.dp,
+                      case.physics.boundary.layers, moving_items(case))
+    return [f"{g['name']}: on the wall of geometry[{g['wall_item']}] "
+            f"({case.geometry[g['wall_item']]['type']}), read at its surface point "
+            f"{np.round(g['surface'], 9).tolist()}" for g in placed if "surface" in g]
 
 
 def _bodies(case, ps) -> list[str]:

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import __version__
 from . import gauges
-from .blowup import local_problem
+from .blowup import collapse_message, largest_acceleration, local_problem
 from .integrators import INTEGRATORS
 from .integrators.rows import DRIFT, drift_of
 from .io.snapshots import write_snapshot
@@ -33,26 +33,30 @@ from .particles import BOUNDARY
 from .physics.eos import build_tait
 from .physics.effects import BY_NAME, DENSITY, MOMENTUM, POSITION, enabled as enabled_effects, \
     kinematic_viscosity
-from .physics.forces import PASS_RATES, build_pass, pass_specs, pre_specs
-from .physics.prepass import build_pre_pass
+from .physics.forces import PASS_RATES
+from .physics.mdbc import build_mdbc, ghost_reach, hold_walls
+from .physics.prepass import compile_passes
 from .physics.reinit import build_reinit
 from .physics.repulsive_wall import build_repulsion, reach as repulsion_reach
 from .physics.timestep import time_step
 from .run_report import RunReport
 from .motion.absorption import paddle_gauges
+from .measuring import Measuring
+from .motion.case import moving_items
 from .motion.kinematics import Bodies
 from .setup import build_motions, build_particles
 
 GHOST_FIELDS = ("x", "v", "rho")     # what changes between rebuilds and the passes read of j
 PASS_OUTPUTS = ("p", "cs", "a", "drhodt", "phimax", DRIFT)   # what a pass writes of every row
 BALANCE_STEPS = 50                   # least steps between two load-balance checks
+NO_BODY = np.zeros(0, np.int64)      # mDBC's body labels where nothing moves
 
 
 class RunError(RuntimeError):
     """The run went wrong (NaN, a particle out of the domain, dt collapse): a one-line diagnosis."""
 
 
-class Simulation:
+class Simulation(Measuring):
     """A case, its particles and compiled passes; ``run()`` steps to ``time.end``."""
 
     def __init__(self, case, output: str | Path | None = None, quiet: bool = False, comm=None):
@@ -66,14 +70,8 @@ class Simulation:
         self.integrator = INTEGRATORS[case.time.integrator](c.rho0)
         self.effects = enabled_effects(phys, c)
         self.nu = kinematic_viscosity(self.effects)
-        self.passes = {what: build_pass(c.dim, phys.kernel, c.h, pass_specs(self.effects, what))
-                       for what in self.integrator.passes}
-        self.pre_passes = {what: build_pre_pass(c.dim, phys.kernel, c.h,
-                                                pass_specs(self.effects, what))
-                           for what in self.integrator.passes}
-        self.pre_outputs = {what: tuple(BY_NAME[name].output for name, _, _ in
-                                        pre_specs(pass_specs(self.effects, what)))
-                            for what in self.integrator.passes}
+        self.passes, self.pre_passes, self.pre_outputs = compile_passes(
+            c.dim, phys.kernel, c.h, self.effects, self.integrator.passes)
         for name in sorted({name for names in self.pre_outputs.values() for name in names}):
             ps.add(name, np.zeros((ps.n, 6)))       # e.g. SPS's stress: the pre-pass output
         self.reinit = build_reinit(c.dim, phys.kernel, c.h, phys.reinit.method) \
@@ -82,6 +80,8 @@ class Simulation:
         repulsive = phys.boundary.layout == "monaghan_kos"
         self.repulsion = build_repulsion(c.dim, c.h, c.dp) if repulsive else None
         self.bodies = Bodies(build_motions(case)) if case.motions else None
+        self.mdbc = build_mdbc(c.dim, phys.kernel, c.h, phys.boundary.slip,
+                               self.bodies is not None) if phys.boundary.layout == "mdbc" else None
         turning = repulsive and self.bodies is not None    # moving walls' normals turn
         self.ghost_fields = GHOST_FIELDS + (("wall_normal",) if turning else ())
         if any(BY_NAME[name].rate == POSITION for name, _, _ in self.effects):
@@ -98,7 +98,11 @@ class Simulation:
                                     c.domain_max)
         self.paddle_gauges = paddle_gauges(self.bodies.motions, ps.x, ps.body, c.dp, c.support) \
             if self.bodies is not None else []
+        self.gauges = gauges.on_walls(case.gauges, case.geometry, c.dp, phys.boundary.layers,
+                                      moving_items(case))
         self.slabs = self._initial_slabs(ps)
+        self.halo_width = self.cell_size + (ghost_reach(ps, self.slabs.axis, self.bodies is not None)
+                                            if self.mdbc is not None else 0.0)
         ps.keep(self.slabs.owner(ps.x) == self.comm.rank)
         self.ps = ps
         self.halo = None
@@ -172,7 +176,7 @@ class Simulation:
         if resume:
             ps.x[:] = ps.x_sorted
         t1 = time.perf_counter()
-        self.halo = HaloPlan(ps, self.slabs, self.comm, self.cell_size, self.periodic)
+        self.halo = HaloPlan(ps, self.slabs, self.comm, self.halo_width, self.periodic)
         t2 = time.perf_counter()
         order, self.grid = build_grid(ps.x, self.cell_size, ps.n_local, self.anchor)
         ps.permute(order)
@@ -213,6 +217,8 @@ class Simulation:
         ps = self.ps
         self.halo.update(ps, self.ghost_fields)
         t1 = time.perf_counter()
+        if self.mdbc is not None:
+            self._update_walls()
         self.tait(ps.rho, ps.p, ps.cs)
         g = self.grid
         drift = ps.fields.get(DRIFT)
@@ -226,6 +232,8 @@ class Simulation:
         self.passes[what](ps.x, ps.v, ps.rho, ps.m, ps.p, ps.cs, ps.kind, g.origin, g.shape,
                           g.cell_start, np.asarray(self.const.gravity), ps.a, ps.drhodt, ps.phimax,
                           drift, pre)
+        if self.mdbc is not None:
+            hold_walls(ps.kind, ps.drhodt, ps.n_local)
         if self.repulsion is not None:
             rates = PASS_RATES[what]
             self.repulsion(ps.x, ps.cs, ps.kind, ps.wall_normal, g.shape, g.cell_start, ps.a,
@@ -233,6 +241,25 @@ class Simulation:
         self.report.add_time("halo", t1 - t0)
         self.report.add_time("forces", time.perf_counter() - t1)
         self.report.count(what)
+
+    def _update_walls(self) -> None:
+        """mDBC: the owned boundary rows' density (and velocity) from their ghost points, then
+        refreshed on the ghost rows."""
+        ps, g = self.ps, self.grid
+        body = ps.body if self.bodies is not None else NO_BODY
+        fallbacks = self.mdbc(ps.x, ps.v, ps.rho, ps.m, ps.kind, ps.wall_normal,
+                              ps.wall_distance, body, g.origin, g.shape, g.cell_start, g.size,
+                              self.const.rho0)
+        self.halo.update(ps, ("rho",) if self.case.physics.boundary.slip == "wall" else
+                         ("rho", "v"))
+        self.report.count("mdbc_shepard", fallbacks)
+
+    def refresh_walls(self) -> None:
+        """mDBC between steps, for output: the walls' density where the fluid is now (in the
+        steps the evaluations take it afresh; the stored one is held still, `hold_walls`)."""
+        if self.mdbc is not None:
+            self.halo.update(self.ps, GHOST_FIELDS)
+            self._update_walls()
 
     def reinitialise_density(self) -> None:
         """Shepard or MLS density (eq. 76) over owned and ghost particles, for owned ones."""
@@ -292,26 +319,6 @@ class Simulation:
         if self.bodies is not None:
             self.bodies.place(self.ps.owned(), t)
 
-    def _absorb(self) -> None:
-        """Actively absorbing pistons: their correction from the elevation now in front of them."""
-        for gauge in self.paddle_gauges:
-            level = self._level_at(gauge.position(self.t))
-            gauge.absorber.update(self.t, level, gauge.offset)
-
-    def _level_at(self, position) -> float:
-        """The water level at a horizontal position (every rank evaluates the same rows)."""
-        gauge = {"type": "water_level", "position": position}
-        own = self.ps.owned()
-        no_pressure = np.zeros(own.n)           # a water-level gauge reads none
-        near = gauges.nearby(gauge, own, no_pressure, self.const.support)
-        return self._evaluate_gauge(gauge, gauges.merge(self.comm.allgather(near)))
-
-    def _evaluate_gauge(self, gauge: dict, rows: dict) -> float:
-        """One gauge from the merged rows that can reach it, with the run's kernel and h."""
-        c = self.const
-        return gauges.evaluate(gauge, rows, self.kernel, c.h, c.dim, c.domain_min[-1],
-                               c.domain_max[-1], c.dp)
-
     def _staged(self, dt: float):
         """`evaluate` for the integrator, moving the bodies first to each evaluation's time
         (t + stage dt, the integrator's ``stages``), so the walls are where the fluid is."""
@@ -331,16 +338,10 @@ class Simulation:
             if own.n else math.inf
 
     def _collapse_diagnosis(self, dt: float) -> str:
-        """The time step fell below the floor: name the fluid particle with the largest |a|."""
-        own = self.ps.owned()
-        acc = np.sqrt(np.einsum("ij,ij->i", own.a, own.a))
-        i = int(np.argmax(acc)) if own.n else -1
-        worst = max(self.comm.allgather((float(acc[i]), int(own.id[i]), own.x[i].tolist())
-                                        if own.n else (-1.0, -1, [])))
-        return (f"time step collapsed: dt = {dt:.3g} s < floor {self.min_dt:.3g} s "
-                f"(checks.dt_floor = {self.case.checks.dt_floor:g} of cfl h/c0); largest "
-                f"acceleration |a| = {worst[0]:.3g} m/s^2 at particle id {worst[1]}, "
-                f"x = {worst[2]}, step {self.step_no}, t = {self.t:.6g} s")
+        """The time step fell below the floor: name the particle with the largest |a|."""
+        worst = max(self.comm.allgather(largest_acceleration(self.ps.owned())))
+        return collapse_message(dt, self.min_dt, self.case.checks.dt_floor, worst, self.step_no,
+                                self.t)
 
     def check(self) -> None:
         """Stop on NaN/inf, a particle outside the domain or a density outside the band, naming
@@ -366,17 +367,6 @@ class Simulation:
         self.tait(own.rho, p, cs)
         return p
 
-    def gauge_values(self) -> dict | None:
-        """Every gauge, evaluated on rank 0 from the particles the ranks send it (None elsewhere)."""
-        own, c = self.ps.owned(), self.const
-        p = self.owned_pressure()
-        nearby = [gauges.nearby(g, own, p, c.support) for g in self.case.gauges]
-        parts = self.comm.gather(nearby)
-        if self.comm.rank != 0:
-            return None
-        return {g["name"]: self._evaluate_gauge(g, gauges.merge([part[k] for part in parts]))
-                for k, g in enumerate(self.case.gauges)}
-
     def snapshot_attrs(self) -> dict:
         c = self.const
         return {"time": self.t, "step": self.step_no, "dp": c.dp, "h": c.h, "dimension": c.dim,
@@ -386,6 +376,7 @@ class Simulation:
 
     def write_snapshot(self, path: Path, use_mpio: bool | None = None) -> None:
         """This rank's owned particles into the shared snapshot file ``path`` (collective)."""
+        self.refresh_walls()
         own = self.ps.owned()
         fields = dict(own.fields, p=self.owned_pressure())
         write_snapshot(path, self.comm, fields, self.snapshot_attrs(), use_mpio)

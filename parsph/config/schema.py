@@ -103,10 +103,13 @@ GAUGE_ITEM = {
     },
     "pressure": {
         "name": Key("str", doc="gauge name"),
-        "position": Key("vector", doc="point where pressure is interpolated (fluid particles only)", unit="m",
-                        **_COORD),
+        "position": Key("vector", doc="point where pressure is interpolated (fluid particles only); "
+                                      "on or in a wall: the pressure on the wall's nearest surface "
+                                      "point (first-order corrected sum dp/2 inside the fluid, "
+                                      "extrapolated to the wall)", unit="m", **_COORD),
         "method": Key("choice", "shepard", choices=("shepard", "mls", "rbf"),
-                      doc="interpolation: SPH with Shepard normalisation, linear MLS, or Wendland RBF"),
+                      doc="interpolation in the fluid: SPH with Shepard normalisation, linear MLS "
+                          "(falling back to lower degrees where ill-conditioned), or Wendland RBF"),
     },
 }
 
@@ -234,10 +237,18 @@ SCHEMA: dict = {
             "every": Key("int", 40, doc="steps between re-initialisations", minimum=1, maximum=10**9),
         },
         "boundary": {
-            "layout": Key("choice", "lattice", choices=("lattice", "staggered", "monaghan_kos"),
+            "layout": Key("choice", "lattice",
+                          choices=("lattice", "staggered", "monaghan_kos", "mdbc"),
                           doc="lattice: `layers` rows on the dp lattice; staggered: Dalrymple & Knio's "
                               "double staggered layer; monaghan_kos: one row on the wall surfaces "
-                              "(dp/2 apart) exerting only Monaghan & Kos' repulsive force (eq. 126)"),
+                              "(dp/2 apart) exerting only Monaghan & Kos' repulsive force (eq. 126); "
+                              "mdbc: the lattice rows with English et al.'s (2021) modified dynamic "
+                              "boundary (density from a ghost point mirrored into the fluid)"),
+            "slip": Key("choice", "wall", choices=("wall", "no_slip", "free_slip"),
+                        doc="mdbc only: the boundary particles' velocity in the pair terms: the "
+                            "wall's (English et al. 2021), or the wall's plus the ghost point's "
+                            "tangential velocity relative to it reversed (no slip) or as it is "
+                            "(free slip)"),
             "layers": Key("int", 3, doc="rows of boundary particles for the lattice layout (at most 20: "
                                         "the widest support, 3h at hdx 4, is 12 dp)",
                           minimum=1, maximum=20),

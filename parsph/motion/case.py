@@ -19,9 +19,18 @@ from .wavemaker import FlapAngle, irregular_stroke, regular_stroke
 
 def body_labels(case, item_of: np.ndarray) -> np.ndarray:
     """Per particle: the index in ``case.motions`` of the motion moving its body, else -1."""
-    moving = {m["body"]: k for k, m in enumerate(case.motions)}
-    per_item = np.array([moving.get(item.get("body"), -1) for item in case.geometry], np.int64)
+    per_item = _item_motions(case)
     return per_item[item_of] if len(item_of) else np.zeros(0, np.int64)
+
+
+def moving_items(case) -> set:
+    """Indices in ``case.geometry`` of the items that a motion moves."""
+    return set(np.flatnonzero(_item_motions(case) >= 0).tolist())
+
+
+def _item_motions(case) -> np.ndarray:
+    moving = {m["body"]: k for k, m in enumerate(case.motions)}
+    return np.array([moving.get(item.get("body"), -1) for item in case.geometry], np.int64)
 
 
 def build(case, depth: float, bed: float, g: float, read_series) -> list[RigidMotion]:

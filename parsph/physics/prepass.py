@@ -13,7 +13,7 @@ import numba as nb
 from ..kernels import get_kernel
 from ..particles import BOUNDARY
 from .effects import BY_NAME, Pair
-from .forces import ZERO6, _pair_geometry, _rows, _stencil, pre_specs
+from .forces import ZERO6, _pair_geometry, _rows, _stencil, build_pass, pass_specs, pre_specs
 
 
 def _apply_pre(first, term, k):
@@ -117,3 +117,14 @@ def build_pre_pass(dim: int, kernel_name: str, h: float, specs: tuple):
             finish(i, rho, kind, outputs)
 
     return pre_pass
+
+
+def compile_passes(dim: int, kernel_name: str, h: float, effects: tuple, whats) -> tuple:
+    """For each pass ``what`` of an integrator: its pass, its pre-pass (None without one) and
+    the names of the pre-pass outputs (fields the caller adds), as three dicts by ``what``."""
+    passes = {what: build_pass(dim, kernel_name, h, pass_specs(effects, what)) for what in whats}
+    pre_passes = {what: build_pre_pass(dim, kernel_name, h, pass_specs(effects, what))
+                  for what in whats}
+    outputs = {what: tuple(BY_NAME[name].output for name, _, _ in
+                           pre_specs(pass_specs(effects, what))) for what in whats}
+    return passes, pre_passes, outputs
