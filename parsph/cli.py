@@ -93,6 +93,8 @@ def _print_estimate(case, e: dict) -> None:
     print(f"  memory estimate {e['memory_estimate_bytes'] / 2**20:.1f} MiB")
     for body in e["bodies"]:
         print(f"  moving body {body}")
+    for gauge in e["wall_gauges"]:
+        print(f"  pressure gauge {gauge}")
 
 
 def main(argv=None) -> int:

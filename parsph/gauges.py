@@ -7,6 +7,17 @@ vertical line where the kernel-weighted fluid volume fraction sum_j (m_j/rho_j) 
 fluid particles by the gauge's ``method`` (`parsph.interpolate.particles`: SPH with Shepard
 normalisation, eqs. 41 and 57, by default; linear MLS; Wendland RBF).
 
+A pressure gauge whose point lies on or in a wall (`on_walls`) measures the pressure the fluid
+exerts on the wall there, whatever the boundary kind and the method: the point is moved to
+the nearest wetted surface s (so a point given on the surface and one half a dp inside the
+wall are the same gauge), the first-order corrected SPH sum
+(`parsph.interpolate.corrected`, the interpolation of mDBC) gives p and grad p at
+q = s + (dp/2) n, a point of the first fluid row, and the gauge reads p(q) + (s - q) . grad p.
+Sums at the wall itself are too one-sided (a moment matrix 6 times nearer singular), and
+Shepard's or MLS's value there depends on how far from the wall the point is by up to 70%
+during a dam-break run-up; the boundary particles are not used, as DBC's carry no pressure
+of the fluid's.
+
 A gauge is evaluated in two halves, so that one rank can do it for all (the design: gauges on
 rank 0).  `nearby` picks, on each rank, the fluid particles that can reach the gauge (within
 the kernel support of its point or line; for a front, each rank's foremost particle); the run
@@ -19,10 +30,33 @@ import math
 
 import numpy as np
 
+from .interpolate.corrected import corrected_at
 from .interpolate.particles import sample
 from .particles import FLUID
+from .wall_surface import wall_point
 
 SENT_FIELDS = ("id", "x", "m", "rho", "p")      # what a rank sends rank 0 of each particle
+
+
+def on_walls(gauges: list, geometry: list, dp: float, layers: int, moving: set) -> list:
+    """The case's gauges, each pressure gauge on or in a wall given its surface point
+    ``surface``, normal ``normal``, evaluation point ``at`` (dp/2 into the fluid) and the
+    index of its geometry item ``wall_item``;
+    ``moving``: indices of geometry items that move (a gauge cannot follow them yet)."""
+    from .config import CaseError
+    placed = []
+    for k, gauge in enumerate(gauges):
+        found = wall_point(geometry, gauge["position"], dp, layers) \
+            if gauge["type"] == "pressure" else None
+        if found is not None and found[2] in moving:
+            raise CaseError(f"gauges[{k}].position = {list(gauge['position'])}: on the moving "
+                            f"body {geometry[found[2]].get('body')!r}; a gauge cannot follow a "
+                            f"body yet: place it in the fluid")
+        if found is not None:
+            gauge = dict(gauge, surface=found[0], normal=found[1], wall_item=found[2],
+                         at=found[0] + 0.5 * dp * found[1])
+        placed.append(gauge)
+    return placed
 
 
 def nearby(gauge: dict, own, p: np.ndarray, reach: float) -> dict:
@@ -40,7 +74,8 @@ def nearby(gauge: dict, own, p: np.ndarray, reach: float) -> dict:
         horizontal = np.asarray(gauge["position"], float)
         pick = fluid & np.all(np.abs(x[:, :-1] - horizontal) < reach, axis=1)
     else:
-        pick = fluid & np.all(np.abs(x - np.asarray(gauge["position"], float)) < reach, axis=1)
+        point = np.asarray(gauge.get("at", gauge["position"]), float)
+        pick = fluid & np.all(np.abs(x - point) < reach, axis=1)
     rows = {"id": own.id, "x": x, "m": own.m, "rho": own.rho, "p": p}
     return {name: rows[name][pick] for name in SENT_FIELDS}
 
@@ -53,8 +88,9 @@ def merge(parts: list[dict]) -> dict:
 
 
 def evaluate(gauge: dict, near: dict, kernel, h: float, dim: int, bottom: float, top: float,
-             dp: float) -> float:
-    """The gauge's value from the merged nearby particles (NaN where it sees no fluid)."""
+             dp: float, counts: dict | None = None) -> float:
+    """The gauge's value from the merged nearby particles (NaN where it sees no fluid);
+    ``counts`` gains the points where an MLS or a wall gauge's sum fell back to Shepard."""
     if gauge["type"] == "front":
         return float(near["x"][:, gauge["axis"]].max()) if len(near["id"]) else -np.inf
     vol = near["m"] / near["rho"]
@@ -67,8 +103,15 @@ def evaluate(gauge: dict, near: dict, kernel, h: float, dim: int, bottom: float,
         fraction = volume_fraction(level_points(gauge["position"], heights, dim), near["x"], vol,
                                    kernel, h)
         return level_from_fraction(heights, fraction)
+    if "surface" in gauge:
+        value, gradient, corrected = corrected_at(gauge["at"], near["x"], near["p"], vol,
+                                                  kernel, h)
+        if counts is not None and not corrected:
+            counts["mls_fallbacks"] = counts.get("mls_fallbacks", 0) + 1
+        return float(value + (gauge["surface"] - gauge["at"]) @ gradient)
     point = np.asarray(gauge["position"], float)[None]
-    return float(sample(gauge["method"], near["x"], near["p"], vol, kernel, h, point)[0])
+    return float(sample(gauge["method"], near["x"], near["p"], vol, kernel, h, point,
+                        counts=counts)[0])
 
 
 FRACTION_CHUNK = 256     # points per block of `volume_fraction` (bounds its memory)
