@@ -28,6 +28,11 @@ TANK = [ROOT / "cases" / "hydrostatic_2d.yaml", "--set", "time.max_steps=400",
         "--set", "domain.max=[1.2,0.91997]", "--set", "neighbours.skin=0"]
 
 
+# mDBC walls with no-slip velocities: each boundary particle's ghost point gathers fluid rows of
+# both blocks, and the halo carries the ghosts' reach (the end walls' ghosts lie along the slabs).
+DAM_MDBC = DAM + ["--set", "physics.boundary.layout=mdbc", "--set", "physics.boundary.slip=no_slip"]
+
+
 def final_state(folder):
     data, attrs = read_snapshot(sorted(folder.glob("snap_0*.h5"))[-1])
     return data, attrs, json.loads((folder / "summary.json").read_text())
@@ -54,7 +59,8 @@ def assert_same(one, many, size):
 
 
 @pytest.mark.parametrize("name, case, ranks", [("dam_break", DAM, 2), ("dam_break", DAM, 3),
-                                               ("hydrostatic", TANK, 2)])
+                                               ("hydrostatic", TANK, 2),
+                                               ("dam_break_mdbc", DAM_MDBC, 2)])
 def test_ranks_reproduce_serial(tmp_path, serial_runs, name, case, ranks):
     one, a1, s1 = serial_runs(name, case)
     mpirun(ranks, ["-m", "parsph", *case, "-q", "-o", tmp_path])

@@ -105,3 +105,21 @@ CASES.update({
                     "long": [f"time.end={20 * FLUME_PERIOD}", "output.interval=1000"]},
                    {"energy": 0.02}),
 })
+
+# The modified dynamic boundary (mDBC, `parsph.physics.mdbc`): the still tank and the a/20
+# dam break with English et al.'s (2021) walls.  The still water settles onto them: the fluid
+# particle in the corner of the free surface and a side wall slides 0.8 dp down the wall in the
+# first 0.08 s (max |v| 1.7% of sqrt(gH) at this tank's H/dp = 10; 0.58% over 20 sqrt(H/g) in
+# the 1 m tank at H/dp = 25), then the tank stays within 0.15-0.35%: speed limit 2.5%.  With
+# `physics.boundary.slip` no_slip or free_slip a fluid particle reaches the first boundary row
+# of the a/20 dam break (0.503 dp beyond the face, at t = 0.33 s and 0.07 s); with the walls'
+# own velocity (the default) the deepest is 0.034 dp: the suite runs the default.
+MDBC = ["physics.boundary.layout=mdbc"]
+CASES.update({
+    "hydrostatic_mdbc": ("cases/hydrostatic_2d.yaml",
+                         {"ci": tank(0.2, 0.1, 0.01) + MDBC, "long": tank(1.0, 0.5, 0.02) + MDBC},
+                         dict(HYDROSTATIC_LIMITS, speed=0.025)),
+    "dam_break_mdbc": ("cases/dam_break_2d.yaml",
+                       {"ci": CASES["dam_break_T12"][1]["ci"] + MDBC,
+                        "long": CASES["dam_break_T12"][1]["long"] + MDBC}, {}),
+})

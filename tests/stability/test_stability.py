@@ -72,7 +72,8 @@ def violent(names):
 
 
 @pytest.mark.parametrize("name, size", list(violent(["dam_break_T12", "dam_break_low_c0",
-                                                     "tensile_patch", "wave_flume"])))
+                                                     "tensile_patch", "wave_flume",
+                                                     "hydrostatic_mdbc", "dam_break_mdbc"])))
 def test_violent_cases(size, name, record_verdict):
     result, _ = verdict(name, size, [f"name={name}_{size}"])
     check(result, record_verdict)
@@ -92,7 +93,8 @@ def test_tensile_patch_remedy(name, record_verdict):
 
 @pytest.mark.mpi
 @pytest.mark.parametrize("name, size", list(violent(["dam_break_T12", "dam_break_low_c0",
-                                                     "tensile_patch", "hydrostatic"])))
+                                                     "tensile_patch", "hydrostatic",
+                                                     "dam_break_mdbc"])))
 def test_violent_cases_on_two_ranks(size, name, record_verdict):
     out = mpirun(2, [SCRIPT, name, size, f"name={name}_{size}_2_ranks"], timeout=3600)
     slabs, line = out.stdout.strip().splitlines()[-2:]
