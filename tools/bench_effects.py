@@ -12,7 +12,9 @@ on, the rest out).  All variants are set up first, then stepped in turn, one blo
 steps each, ``steps / BLOCK`` rounds per repeat; a variant's time is its best block, so that a
 slow spell of a shared machine lands on no variant.  With ``--case`` another case is measured
 (at its own dp, or ``--dp``); a case with moving bodies gets a row "moving bodies": its
-motions as given ("on") against none ("out", `motions=[]`: the bodies stand still).
+motions as given ("on") against none ("out", `motions=[]`: the bodies stand still).  The rows
+"mdbc walls" and "mdbc no-slip" put the modified dynamic boundary (`parsph.physics.mdbc`, its
+default and its no-slip velocities) against the lattice layout's dynamic walls ("out": DBC).
 """
 from __future__ import annotations
 
@@ -33,6 +35,10 @@ BLOCK = 10
 
 DAM_BREAK = pathlib.Path(__file__).parents[1] / "cases" / "dam_break_2d.yaml"
 MOVING = {"on": [], "out": ["motions=[]", "reference.measure=none"]}   # pseudo-effect "moving bodies"
+DBC = ["physics.boundary.layout=lattice"]
+WALLS = [("mdbc walls", {"on": ["physics.boundary.layout=mdbc"], "out": DBC}),
+         ("mdbc no-slip", {"on": ["physics.boundary.layout=mdbc", "physics.boundary.slip=no_slip"],
+                           "out": DBC})]
 
 
 def dam_break(sets, out, path=DAM_BREAK):
@@ -69,6 +75,7 @@ def main():
     rows = [(e.name, e.switches) for e in chosen]
     if parsph.load_case(args.case).motions:
         rows.append(("moving bodies", MOVING))
+    rows += WALLS
     dp = args.dp or (A / args.dp_divisor if args.case == DAM_BREAK else None)
     base = [f"particles.dp={dp}"] if dp else []
     with tempfile.TemporaryDirectory() as out:
