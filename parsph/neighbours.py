@@ -56,6 +56,20 @@ def cell_of(x, i, origin, inv_size, shape):
     return c0, c1, c2
 
 
+@nb.njit(inline="always")
+def cells_around(c0, c1, c2, shape, cells):
+    """Flat indices of the grid cells within one cell of (c0, c1, c2), at most 27, written into
+    ``cells``; returns their count (the full stencil of a gather over cells at least the support
+    wide: the re-initialisation's, mDBC's ghost points')."""
+    count = 0
+    for oz in range(max(c2 - 1, 0), min(c2 + 2, shape[2])):
+        for oy in range(max(c1 - 1, 0), min(c1 + 2, shape[1])):
+            for ox in range(max(c0 - 1, 0), min(c0 + 2, shape[0])):
+                cells[count] = ox + shape[0] * (oy + shape[1] * oz)
+                count += 1
+    return count
+
+
 @nb.njit(cache=True, error_model="numpy")
 def _counting_sort(x, origin, size, shape):
     """Row order that sorts particles by linear cell index (stable), and the cell start table.

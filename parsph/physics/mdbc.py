@@ -35,6 +35,7 @@ import numpy as np
 
 from ..interpolate.corrected import DET_MIN, add_neighbour, finish
 from ..kernels import get_kernel
+from ..neighbours import cells_around
 from ..particles import BOUNDARY, FLUID
 
 SLIPS = ("wall", "no_slip", "free_slip")
@@ -67,6 +68,7 @@ def build_mdbc(dim: int, kernel_name: str, h: float, slip: str, bodies: bool):
         gradient = np.zeros(dim)
         flow = np.zeros(dim)
         cells = np.zeros(3, np.int64)
+        around = np.zeros(27, np.int64)
         fallbacks = 0
         for i in range(cell_start[0, -1]):
             if kind[i] != BOUNDARY or distance[i] <= 0.0:
@@ -77,27 +79,25 @@ def build_mdbc(dim: int, kernel_name: str, h: float, slip: str, bodies: bool):
             for d in range(dim):
                 ghost[d] = x[i, d] + 2.0 * distance[i] * normal[i, d]
                 cells[d] = int((ghost[d] - origin[d]) * inv_size)
-            for oz in range(max(cells[2] - 1, 0), min(cells[2] + 2, shape[2])):
-                for oy in range(max(cells[1] - 1, 0), min(cells[1] + 2, shape[1])):
-                    for ox in range(max(cells[0] - 1, 0), min(cells[0] + 2, shape[0])):
-                        o = ox + shape[0] * (oy + shape[1] * oz)
-                        for blk in range(2):
-                            for j in range(cell_start[blk, o], cell_start[blk, o + 1]):
-                                if kind[j] != FLUID:
-                                    continue
-                                q2 = 0.0
-                                for d in range(dim):
-                                    rel[d] = (x[j, d] - ghost[d]) * inv_h
-                                    q2 += rel[d] * rel[d]
-                                if q2 >= support * support:
-                                    continue
-                                q = np.sqrt(q2)
-                                w = w_scale * shape_fn(q)
-                                fij_h = w_scale * dshape_fn(q) / q if q > 0.0 else 0.0
-                                vol = m[j] / rho[j]
-                                add_neighbour(a, rhs, basis, rel, dim, vol, w, fij_h, m[j])
-                                for d in range(dim):
-                                    flow[d] += vol * w * v[j, d]
+            for k in range(cells_around(cells[0], cells[1], cells[2], shape, around)):
+                o = around[k]
+                for blk in range(2):
+                    for j in range(cell_start[blk, o], cell_start[blk, o + 1]):
+                        if kind[j] != FLUID:
+                            continue
+                        q2 = 0.0
+                        for d in range(dim):
+                            rel[d] = (x[j, d] - ghost[d]) * inv_h
+                            q2 += rel[d] * rel[d]
+                        if q2 >= support * support:
+                            continue
+                        q = np.sqrt(q2)
+                        w = w_scale * shape_fn(q)
+                        fij_h = w_scale * dshape_fn(q) / q if q > 0.0 else 0.0
+                        vol = m[j] / rho[j]
+                        add_neighbour(a, rhs, basis, rel, dim, vol, w, fij_h, m[j])
+                        for d in range(dim):
+                            flow[d] += vol * w * v[j, d]
             weight = a[0, 0]
             value, corrected = finish(a, rhs, dim, inv_h, DET_MIN, gradient)
             moving = bodies and body[i] >= 0

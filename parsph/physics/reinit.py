@@ -20,7 +20,7 @@ import numpy as np
 
 from ..interpolate.corrected import solve_small
 from ..kernels import get_kernel
-from ..neighbours import cell_of
+from ..neighbours import cell_of, cells_around
 from ..particles import FLUID
 
 
@@ -45,10 +45,12 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
         amat = np.zeros((nbasis, nbasis))
         p = np.zeros(nbasis)
         b = np.zeros(nbasis)
+        around = np.zeros(27, np.int64)
         for i in range(n_update):
             if kind[i] != FLUID:
                 continue
             c0, c1, c2 = cell_of(x, i, origin, inv_size, shape)
+            n_cells = cells_around(c0, c1, c2, shape, around)
             num = 0.0
             den = 0.0
             amat[:] = 0.0
@@ -59,35 +61,33 @@ def build_reinit(dim: int, kernel_name: str, h: float, method: str):
                     if solve_small(amat, b, nbasis) == 0.0:
                         break
                     num = 0.0
-                for oz in range(max(c2 - 1, 0), min(c2 + 2, shape[2])):
-                    for oy in range(max(c1 - 1, 0), min(c1 + 2, shape[1])):
-                        for ox in range(max(c0 - 1, 0), min(c0 + 2, shape[0])):
-                            o = ox + shape[0] * (oy + shape[1] * oz)
-                            for blk in range(2):
-                                for j in range(cell_start[blk, o], cell_start[blk, o + 1]):
-                                    if kind[j] != FLUID:
-                                        continue
-                                    r2 = 0.0
-                                    for d in range(dim):
-                                        p[d + 1] = x[i, d] - x[j, d]
-                                        r2 += p[d + 1] * p[d + 1]
-                                    if r2 >= support2:
-                                        continue
-                                    w = w_scale * shape_fn(np.sqrt(r2) * inv_h)
-                                    if pass_no == 0:
-                                        num += m[j] * w
-                                        den += m[j] / rho[j] * w
-                                        if mls:
-                                            p[0] = 1.0
-                                            vol_w = m[j] / rho[j] * w
-                                            for r in range(nbasis):
-                                                for c in range(nbasis):
-                                                    amat[r, c] += vol_w * p[r] * p[c]
-                                    else:
-                                        corr = b[0]
-                                        for d in range(dim):
-                                            corr += b[d + 1] * p[d + 1]
-                                        num += m[j] * w * corr
+                for k in range(n_cells):
+                    o = around[k]
+                    for blk in range(2):
+                        for j in range(cell_start[blk, o], cell_start[blk, o + 1]):
+                            if kind[j] != FLUID:
+                                continue
+                            r2 = 0.0
+                            for d in range(dim):
+                                p[d + 1] = x[i, d] - x[j, d]
+                                r2 += p[d + 1] * p[d + 1]
+                            if r2 >= support2:
+                                continue
+                            w = w_scale * shape_fn(np.sqrt(r2) * inv_h)
+                            if pass_no == 0:
+                                num += m[j] * w
+                                den += m[j] / rho[j] * w
+                                if mls:
+                                    p[0] = 1.0
+                                    vol_w = m[j] / rho[j] * w
+                                    for r in range(nbasis):
+                                        for c in range(nbasis):
+                                            amat[r, c] += vol_w * p[r] * p[c]
+                            else:
+                                corr = b[0]
+                                for d in range(dim):
+                                    corr += b[d + 1] * p[d + 1]
+                                num += m[j] * w * corr
                 if pass_no == 1:
                     den = 1.0
             if den > 0.0:

@@ -5,10 +5,10 @@ Still water (tools/wall_pressure.py, the 1 m x 0.5 m tank at dp = 0.02, 5 sqrt(H
 gauges up the side wall and along the bed within 2% of rho0 g H of rho0 g (H - y).  Buchner's
 dam break (tools/dam_break_pressure.py, H/30 to T = 4.5): the far-wall gauges read the same
 whether given on the wall or half a dp inside it; during the run-up (T = 3-4.5) mDBC's gauge at
-0.2H is within 20% of Buchner's measured mean (-10.5% measured; -9% at H/60), and fluid gauges
-1 and 3 dp off the wall agree with it within 35% at this size (25% and 31% measured; 2% and 12%
-at H/60), where DBC's wall pressure is less than half the measurement and its fluid gauges
-almost triple from 1 dp to 3 dp off the wall (the user's report).
+0.2H is within 20% of Buchner's measured mean (-14.5% measured; -7.6% at H/60), and fluid
+gauges 1 and 3 dp off the wall agree with it within 35% at this size (25% and 32% measured; 5%
+and 14% at H/60), where DBC's wall pressure is less than half the measurement and its fluid
+gauges almost triple from 1 dp to 3 dp off the wall (the user's report).
 """
 import sys
 
@@ -22,7 +22,7 @@ import wall_pressure  # noqa: E402
 
 MONAGHAN_KOS_LIFTS = pytest.mark.xfail(strict=True, reason=(
     "Monaghan-Kos walls do not keep the tank at rest (README, Validation): the water lifts off "
-    "and sloshes, the wall pressure is 15-30% off"))
+    "and sloshes, the wall pressure is 15-40% off"))
 
 
 @pytest.mark.parametrize("layout", ["lattice", "staggered", "mdbc",
