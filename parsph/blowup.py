@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .particles import FLUID
+
 
 def local_problem(own, rho0: float, domain_min, domain_max, periodic_axes, density_band,
                   step: int, t: float) -> str:
@@ -34,12 +36,14 @@ def local_problem(own, rho0: float, domain_min, domain_max, periodic_axes, densi
 
 
 def largest_acceleration(own) -> tuple:
-    """(|a|, id, x) of the rows' particle with the largest acceleration ((-1, -1, []) if none)."""
-    if not own.n:
+    """(|a|, id, x) of the rows' fluid particle with the largest acceleration ((-1, -1, []) if
+    none; a wall's a is the fluid's force on it, not a motion)."""
+    fluid = np.flatnonzero(own.kind == FLUID)
+    if not len(fluid):
         return -1.0, -1, []
-    acc = np.sqrt(np.einsum("ij,ij->i", own.a, own.a))
-    i = int(np.argmax(acc))
-    return float(acc[i]), int(own.id[i]), own.x[i].tolist()
+    acc = np.sqrt(np.einsum("ij,ij->i", own.a[fluid], own.a[fluid]))
+    i = int(fluid[np.argmax(acc)])
+    return float(acc.max()), int(own.id[i]), own.x[i].tolist()
 
 
 def collapse_message(dt: float, floor: float, dt_floor: float, worst: tuple, step: int,

@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from .config import CaseError
+from .gauges import gauge_columns
 from .io.checkpoint import checkpoint_header, newest_checkpoint, read_checkpoint, write_checkpoint
 from .io.snapshots import FAILED, snapshot_path
 from .io.tables import GaugeWriter, write_json
@@ -94,7 +95,8 @@ def run(sim, restart: str | Path | None = None) -> dict:
         schedule = Schedule(**state["schedule"])
     compile_s = sim.compile(keep_rates=restart is not None)
     writer = GaugeWriter(out, [g["name"] for g in case.gauges],
-                         schedule.gauge_rows if restart is not None else None) if root else None
+                         schedule.gauge_rows if restart is not None else None,
+                         gauge_columns(case.gauges, case.dimension)) if root else None
     xdmf = [describe(snapshot_path(out, i)) for i in range(schedule.snapshots)] \
         if root and restart is not None else []
     sim.report.start(restart is not None)

@@ -18,6 +18,12 @@ Shepard's or MLS's value there depends on how far from the wall the point is by 
 during a dam-break run-up; the boundary particles are not used, as DBC's carry no pressure
 of the fluid's.
 
+``force``: the force and moment the fluid exerts on a named body of boundary particles (the
+sum over its particles of m_b a_b, a_b being the pass's pair sum on b: the pressure and
+viscous terms of eqs. 79/84 from every fluid neighbour, so exactly the momentum the fluid loses
+to the body), about a centre; DualSPHysics' MeasureTool "force" output.  Each rank sums its own
+particles of the body (`body_load`), rank 0 adds the ranks' sums.
+
 A gauge is evaluated in two halves, so that one rank can do it for all (the design: gauges on
 rank 0).  `nearby` picks, on each rank, the fluid particles that can reach the gauge (within
 the kernel support of its point or line; for a front, each rank's foremost particle); the run
@@ -57,6 +63,63 @@ def on_walls(gauges: list, geometry: list, dp: float, layers: int, moving: set) 
                          at=found[0] + 0.5 * dp * found[1])
         placed.append(gauge)
     return placed
+
+
+def gauge_columns(gauges: list, dim: int) -> dict:
+    """{name: CSV column names} of the gauges with several values (force gauges)."""
+    names = ["fx", "fz", "moment"] if dim == 2 else ["fx", "fy", "fz", "mx", "my", "mz"]
+    return {g["name"]: names for g in gauges if g["type"] == "force"}
+
+
+def force_bodies(gauges: list) -> list:
+    """The names of the bodies force gauges load, in label order."""
+    return sorted({g["body"] for g in gauges if g["type"] == "force"})
+
+
+def load_labels(gauges: list, geometry: list, item_of: np.ndarray, kind: np.ndarray):
+    """Per particle: the index in `force_bodies` of its body, else -1 (fluid, other items)."""
+    names = force_bodies(gauges)
+    per_item = np.array([names.index(item["body"]) if item.get("body") in names else -1
+                         for item in geometry], np.int64)
+    labels = per_item[item_of] if len(item_of) else np.zeros(0, np.int64)
+    return np.where(kind == FLUID, -1, labels)
+
+
+def with_centres(gauges: list, x: np.ndarray, labels: np.ndarray) -> list:
+    """Force gauges given their body's ``label`` and their ``centre`` (default: the body's
+    particles' centroid at t = 0; call with every particle)."""
+    placed = []
+    for gauge in gauges:
+        if gauge["type"] == "force":
+            label = force_bodies(gauges).index(gauge["body"])
+            centre = gauge.get("centre")
+            centre = np.asarray(centre, float) if centre is not None else \
+                x[labels == label].mean(axis=0)
+            gauge = dict(gauge, label=label, centre=centre)
+        placed.append(gauge)
+    return placed
+
+
+def body_load(gauge: dict, own) -> np.ndarray:
+    """This rank's part of a force gauge: [F (3), M (3)] summed over its rows of the body."""
+    rows = own.gauge_body == gauge["label"]
+    force = own.m[rows, None] * own.a[rows]
+    arm = own.x[rows] - gauge["centre"]
+    padded = np.zeros((len(force), 2, 3))
+    padded[:, 0, :force.shape[1]] = force
+    padded[:, 1, :force.shape[1]] = arm
+    total = np.zeros(6)
+    total[:3] = padded[:, 0].sum(axis=0)
+    total[3:] = np.cross(padded[:, 1], padded[:, 0]).sum(axis=0)
+    return total
+
+
+def force_value(total: np.ndarray, dim: int) -> tuple:
+    """The columns of `gauge_columns` from the ranks' summed `body_load`: in 2D (x, z) the
+    moment counter-clockwise in the x-z view (as a rotation's angle)."""
+    if dim == 3:
+        return tuple(total)
+    return total[0], total[1], total[5]
 
 
 def nearby(gauge: dict, own, p: np.ndarray, reach: float) -> dict:

@@ -40,9 +40,12 @@ class Measuring:
         """Every gauge, evaluated on rank 0 from the particles the ranks send it (None elsewhere)."""
         own, c = self.ps.owned(), self.const
         p = self.owned_pressure()
-        nearby = [gauges.nearby(g, own, p, c.support) for g in self.gauges]
+        nearby = [gauges.body_load(g, own) if g["type"] == "force" else
+                  gauges.nearby(g, own, p, c.support) for g in self.gauges]
         parts = self.comm.gather(nearby)
         if self.comm.rank != 0:
             return None
-        return {g["name"]: self._evaluate_gauge(g, gauges.merge([part[k] for part in parts]))
+        return {g["name"]: gauges.force_value(sum(part[k] for part in parts), c.dim)
+                if g["type"] == "force" else
+                self._evaluate_gauge(g, gauges.merge([part[k] for part in parts]))
                 for k, g in enumerate(self.gauges)}

@@ -212,6 +212,9 @@ def build_particles(case) -> tuple[ParticleSet, Constants]:
         wall_normal, distance = ghost_frame(case.geometry, x, kind, item_of, dp, bnd.layers)
         ps.add("wall_normal", wall_normal)
         ps.add("wall_distance", distance)
+    if any(g["type"] == "force" for g in case.gauges):     # the bodies force gauges sum over
+        from .gauges import load_labels
+        ps.add("gauge_body", load_labels(case.gauges, case.geometry, item_of, kind))
     if motions:     # what `parsph.motion.kinematics.Bodies.place` reads
         from .motion.case import body_labels
         ps.add("body", body_labels(case, item_of))

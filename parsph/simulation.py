@@ -29,7 +29,7 @@ from .parallel.comm import get_comm
 from .parallel.decomp import BOUNDARY_COST, Slabs, imbalance, measured_costs
 from .parallel.halo import HaloPlan, migrate
 from .parallel.periodic import PeriodicBox
-from .particles import BOUNDARY
+from .particles import BOUNDARY, FLUID
 from .physics.eos import build_tait
 from .physics.effects import BY_NAME, DENSITY, MOMENTUM, POSITION, enabled as enabled_effects, \
     kinematic_viscosity
@@ -100,6 +100,8 @@ class Simulation(Measuring):
             if self.bodies is not None else []
         self.gauges = gauges.on_walls(case.gauges, case.geometry, c.dp, phys.boundary.layers,
                                       moving_items(case))
+        if "gauge_body" in ps.fields:       # force gauges: their centres from every particle
+            self.gauges = gauges.with_centres(self.gauges, ps.x, ps.gauge_body)
         self.slabs = self._initial_slabs(ps)
         self.halo_width = self.cell_size + (ghost_reach(ps, self.slabs.axis, self.bodies is not None)
                                             if self.mdbc is not None else 0.0)
@@ -202,12 +204,14 @@ class Simulation(Measuring):
             return True
         own = self.ps.owned()
         moved = max_displacement(own.x, own.x_sorted) if own.n else 0.0
-        if own.n:
+        fluid = own.kind == FLUID           # walls move only where bodies put them (x_sorted)
+        if fluid.any():
             drift = drift_of(own)
             if drift is not None:
                 moved += dt * float(np.sqrt(np.max(np.einsum("ij,ij->i", drift, drift))))
-            moved += dt * float(np.sqrt(np.max(np.einsum("ij,ij->i", own.v, own.v)))) + \
-                dt * dt * float(np.sqrt(np.max(np.einsum("ij,ij->i", own.a, own.a))))
+            v, a = own.v[fluid], own.a[fluid]
+            moved += dt * float(np.sqrt(np.max(np.einsum("ij,ij->i", v, v)))) + \
+                dt * dt * float(np.sqrt(np.max(np.einsum("ij,ij->i", a, a))))
         return self.comm.allreduce(moved, op="max") > self.half_skin
 
     # --- one force evaluation ------------------------------------------------------------------

@@ -1,4 +1,5 @@
-"""Far-wall pressure of Buchner's dam break (cases/dam_break_wall_2d.yaml), per boundary layout.
+"""Far-wall pressure of Buchner's dam break, per boundary layout
+(cases/dam_break_wall_pressure_2d.yaml).
 
     python tools/dam_break_pressure.py run --layout mdbc [--divisor 60] [--out runs/dbp]
     python tools/dam_break_pressure.py report runs/dbp [--png docs/dam_break_wall_pressure.png]
@@ -6,9 +7,10 @@
 ``run`` puts at 0.1H, 0.2H and 0.27H: a gauge on the far wall's surface (``on``), one half a
 dp inside the wall (``in``; both are wall gauges, `parsph.gauges.on_walls`), and fluid gauges
 (Shepard) 1, 1.5 and 3 dp in front of the wall, the offsets a user might choose.  ``report``
-prints per layout and height the peak of each gauge, the largest |on - in| as a share of the
-peak, and the means over the run-up T = t sqrt(g/H) in [3, 4.5] against Buchner's (2002)
-measurements at 0.2H (`../shared/data/buchner2002_p_2d_dambreak_pysph.csv`).
+prints per layout and height the first impact (T = t sqrt(g/H) where p first reaches 0.3 rho g H),
+the peak of each gauge, the largest |on - in| as a share of the peak, and the means over the
+run-up T in [3, 4.5] against Buchner's (2002) measurements at 0.2H
+(`../shared/data/buchner2002_p_2d_dambreak_pysph.csv`).
 """
 from __future__ import annotations
 
@@ -32,6 +34,8 @@ H, G, RHO0, WALL = 0.6, 9.81, 1000.0, 3.22
 HEIGHTS = {"0_1H": 0.1, "0_2H": 0.2, "0_27H": 0.27}
 FLUID_OFFSETS = (1.0, 1.5, 3.0)         # dp in front of the wall
 RUN_UP = (3.0, 4.5)                     # T window of the run-up after the impact
+IMPACT = 0.3                            # p / (rho g H) that marks the first impact (the data's
+                                        # noise before it reaches 0.16)
 BUCHNER = ROOT.parent / "shared" / "data" / "buchner2002_p_2d_dambreak_pysph.csv"
 
 
@@ -49,7 +53,7 @@ def gauges(dp: float) -> list[dict]:
 def run(layout: str, divisor: float, out: Path, end_t: float = 7.0, overrides=()) -> dict:
     """One run of the case at dp = H/divisor with `layout`; returns its summary."""
     dp = H / divisor
-    text = yaml.safe_load((ROOT / "cases" / "dam_break_wall_2d.yaml").read_text())
+    text = yaml.safe_load((ROOT / "cases" / "dam_break_wall_pressure_2d.yaml").read_text())
     text["gauges"] = gauges(dp)
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"case_{layout}.yaml"
@@ -73,6 +77,12 @@ def series(folder: Path) -> dict:
     return out
 
 
+def impact_time(t, p, level=IMPACT) -> float:
+    """The first T at which p reaches ``level`` (NaN if never)."""
+    above = np.flatnonzero(p >= level)
+    return float(t[above[0]]) if len(above) else math.nan
+
+
 def window_mean(t, p, window=RUN_UP) -> float:
     pick = (t >= window[0]) & (t <= window[1]) & np.isfinite(p)
     return float(np.mean(p[pick])) if pick.any() else math.nan
@@ -86,7 +96,8 @@ def figures(folder: Path) -> dict:
         t, on = s[f"on_{label}"]
         _, inside = s[f"in_{label}"]
         peak = float(np.nanmax(on))
-        rows[label] = {"peak_on": peak, "peak_in": float(np.nanmax(inside)),
+        rows[label] = {"impact": impact_time(t, on), "peak_on": peak,
+                       "peak_in": float(np.nanmax(inside)),
                        "on_in_gap": float(np.nanmax(np.abs(on - inside)) / peak),
                        "mean_on": window_mean(t, on), "mean_in": window_mean(t, inside)}
         for offset in FLUID_OFFSETS:
@@ -104,16 +115,17 @@ def buchner() -> tuple[np.ndarray, np.ndarray]:
 
 def report(folders: list[Path], png: str | None) -> None:
     tb, pb = buchner()
-    print(f"# Buchner (2002) at 0.2H: peak {pb.max():.3f} at T = {tb[np.argmax(pb)]:.2f}, "
-          f"run-up mean (T {RUN_UP[0]:g}-{RUN_UP[1]:g}) {window_mean(tb, pb):.3f}")
-    print("layout   dp/H      height  peak on  peak in  |on-in|/peak  run-up mean: on     in  "
-          + "  ".join(f"fluid {s:g} dp" for s in FLUID_OFFSETS))
+    print(f"# Buchner (2002) at 0.2H: impact T = {impact_time(tb, pb):.3f}, peak {pb.max():.3f} "
+          f"at T = {tb[np.argmax(pb)]:.2f}, run-up mean (T {RUN_UP[0]:g}-{RUN_UP[1]:g}) "
+          f"{window_mean(tb, pb):.3f}")
+    print("layout   dp/H      height  impact T  peak on  peak in  |on-in|/peak  run-up mean: on "
+          "    in  " + "  ".join(f"fluid {s:g} dp" for s in FLUID_OFFSETS))
     for folder in folders:
         settings = json.loads((folder / "settings.json").read_text())
         for label, r in figures(folder).items():
             fluid = "  ".join(f"{r[f'mean_fluid{s:g}dp']:11.3f}" for s in FLUID_OFFSETS)
             print(f"{settings['layout']:8s} 1/{H / settings['dp']:<6.0f} {label:6s} "
-                  f"{r['peak_on']:8.3f} {r['peak_in']:8.3f} {r['on_in_gap']:13.4f} "
+                  f"{r['impact']:8.3f} {r['peak_on']:8.3f} {r['peak_in']:8.3f} {r['on_in_gap']:13.4f} "
                   f"{r['mean_on']:14.3f} {r['mean_in']:6.3f}  {fluid}")
     if png:
         plot(folders, tb, pb, png)

@@ -1,6 +1,7 @@
-"""Cross-checks of the case's ``motions`` (what each key alone cannot say): the body exists and
-moves once, a motion has exactly one source (formula or file), formulas parse, and each
-wavemaker has the numbers its waves need.  Each failure is one `CaseError` line."""
+"""Cross-checks of the case's ``motions`` and of what else names a body (what each key alone
+cannot say): the body exists and moves once, a motion has exactly one source (formula or file),
+formulas parse, each wavemaker has the numbers its waves need, and a force gauge's body exists
+and has massive particles.  Each failure is one `CaseError` line."""
 from __future__ import annotations
 
 from ..motion.formula import Formula, FormulaError
@@ -9,9 +10,30 @@ _SOURCE = {"translation": "displacement", "rotation": "angle"}
 _WAVES_NEED = {"regular": ("height", "period"), "irregular": ("hs", "tp"), "file": ("file",)}
 
 
+def _body_names(case: dict) -> set:
+    return {item.get("body") for item in case["geometry"]} - {None}
+
+
+def check_force_gauges(case: dict, error) -> None:
+    """Raise ``error(message)`` for the first force gauge whose body does not exist or is made
+    of Monaghan-Kos wall particles (massless: no force on them to sum)."""
+    bodies = _body_names(case)
+    for i, gauge in enumerate(case["gauges"]):
+        if gauge["type"] != "force":
+            continue
+        here = f"gauges[{i}]"
+        if gauge["body"] not in bodies:
+            have = ", ".join(sorted(bodies)) or "none (give a tank or wall item a `body` name)"
+            raise error(f"{here}.body = '{gauge['body']}': no geometry item has this body "
+                        f"(bodies: {have})")
+        if case["physics"]["boundary"]["layout"] == "monaghan_kos":
+            raise error(f"{here}.type = 'force': physics.boundary.layout = 'monaghan_kos' has "
+                        f"massless wall particles; a force gauge needs lattice, staggered or mdbc")
+
+
 def check_motions(case: dict, error) -> None:
     """Raise ``error(message)`` for the first inconsistent motion of the case dict."""
-    bodies = {item.get("body") for item in case["geometry"]} - {None}
+    bodies = _body_names(case)
     moved: dict = {}
     for i, motion in enumerate(case["motions"]):
         here, name = f"motions[{i}]", motion["body"]

@@ -111,6 +111,13 @@ GAUGE_ITEM = {
                       doc="interpolation in the fluid: SPH with Shepard normalisation, linear MLS "
                           "(falling back to lower degrees where ill-conditioned), or Wendland RBF"),
     },
+    "force": {
+        "name": Key("str", doc="gauge name; NAME.csv holds the force's components and the moment"),
+        "body": Key("str", doc="the body loaded: the `body` name of tank/wall items of `geometry`"),
+        "centre": Key("vector", None, nullable=True, unit="m", **_COORD,
+                      doc="point the moment is taken about; default: the body's particles' "
+                          "centroid at t = 0"),
+    },
 }
 
 # Prescribed motions of bodies (`parsph.motion`): each item moves one named body.
@@ -334,7 +341,8 @@ SCHEMA: dict = {
                       doc="front_arrival: the length a of Z = x/a and T = t sqrt(2g/a)"),
     },
     "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall|slope, ...}", item=GEOMETRY_ITEM),
-    "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure, name: ...}", item=GAUGE_ITEM),
+    "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure|force, name: ...}",
+                  item=GAUGE_ITEM),
     "motions": Key("list", [], doc="prescribed motions of bodies, each {type: translation|rotation|"
                                    "wavemaker, body: NAME, ...}", item=MOTION_ITEM),
 }

@@ -4,13 +4,18 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
+
 
 class GaugeWriter:
-    """``OUTPUT/gauges/NAME.csv``: time in the first column, the gauge's value after it."""
+    """``OUTPUT/gauges/NAME.csv``: time in the first column, the gauge's value after it (or its
+    values, one column each, for a gauge given ``columns``: a force gauge's components)."""
 
-    def __init__(self, folder: Path, names: list[str], resume_rows: int | None = None):
+    def __init__(self, folder: Path, names: list[str], resume_rows: int | None = None,
+                 columns: dict | None = None):
         """New files; or, with ``resume_rows``, the existing files cut to that many rows (what
-        a checkpoint had written), to be continued."""
+        a checkpoint had written), to be continued.  ``columns``: {name: column names}."""
+        columns = columns or {}
         self.folder = Path(folder) / "gauges"
         self.folder.mkdir(parents=True, exist_ok=True)
         self.files = {}
@@ -19,7 +24,7 @@ class GaugeWriter:
             path = self.folder / f"{name}.csv"
             if resume_rows is None or not path.exists():
                 f = open(path, "w")
-                f.write(f"time,{name}\n")
+                f.write(f"time,{','.join(columns.get(name, [name]))}\n")
             else:
                 kept = path.read_text().splitlines(keepends=True)[:resume_rows + 1]
                 f = open(path, "w")
@@ -28,7 +33,8 @@ class GaugeWriter:
 
     def write(self, time: float, values: dict) -> None:
         for name, value in values.items():
-            self.files[name].write(f"{time:.9g},{value:.9g}\n")
+            row = ",".join(f"{v:.9g}" for v in np.atleast_1d(value))
+            self.files[name].write(f"{time:.9g},{row}\n")
         self.rows += 1
 
     def flush(self) -> None:
@@ -58,7 +64,6 @@ def write_json(path: Path, data: dict) -> None:
 
 def read_points(path: Path):
     """Probe points from a CSV or whitespace file, one point per line (``#`` lines skipped)."""
-    import numpy as np
     try:
         text = Path(path).read_text()
     except UnicodeDecodeError:

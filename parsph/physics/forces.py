@@ -362,10 +362,12 @@ def build_pass(dim: int, kernel_name: str, h: float, specs: tuple):
                                 phimax[i] = max(phimax[i], phi)
                             if with_density:
                                 drhodt[i] += drho
-        for i in range(n_active if with_momentum else 0):   # gravity on fluid; walls stay
+        for i in range(n_active if with_momentum else 0):   # gravity on fluid
+            if kind[i] == BOUNDARY:     # a wall's a: the fluid's force on it per unit mass (force
+                continue                # gauges sum it; the integrators move no wall)
             for d in range(dim):
-                a[i, d] = a[i, d] + gravity[d] if kind[i] != BOUNDARY else 0.0
-            if with_particle and kind[i] != BOUNDARY:       # the per-particle terms, after g
+                a[i, d] += gravity[d]
+            if with_particle:                               # the per-particle terms, after g
                 b = particle(x[i, 0], x[i, 1] if dim > 1 else 0.0, x[i, 2] if three else 0.0,
                              v[i, 0], v[i, 1] if dim > 1 else 0.0, v[i, 2] if three else 0.0)
                 for d in range(dim):

@@ -4,7 +4,9 @@ fluid exerts there, with every boundary layout; mDBC makes that pressure the flu
 Still water (tools/wall_pressure.py, the 1 m x 0.5 m tank at dp = 0.02, 5 sqrt(H/g)): the wall
 gauges up the side wall and along the bed within 2% of rho0 g H of rho0 g (H - y).  Buchner's
 dam break (tools/dam_break_pressure.py, H/30 to T = 4.5): the far-wall gauges read the same
-whether given on the wall or half a dp inside it; during the run-up (T = 3-4.5) mDBC's gauge at
+whether given on the wall or half a dp inside it; mDBC's first impact at 0.2H (p reaching
+0.3 rho g H) within 5% of Buchner's T = 2.59 (2.68 measured; 2.64 at H/60); during the run-up
+(T = 3-4.5) mDBC's gauge at
 0.2H is within 20% of Buchner's measured mean (-14.5% measured; -7.6% at H/60), and fluid
 gauges 1 and 3 dp off the wall agree with it within 35% at this size (25% and 32% measured; 5%
 and 14% at H/60), where DBC's wall pressure is less than half the measurement and its fluid
@@ -51,6 +53,7 @@ def test_mdbc_wall_pressure_matches_buchner_and_the_fluid_near_the_wall(dam_brea
     t, p = dam_break_pressure.buchner()
     measured = dam_break_pressure.window_mean(t, p)
     mdbc = dam_breaks["mdbc"]["0_2H"]
+    assert mdbc["impact"] == pytest.approx(dam_break_pressure.impact_time(t, p), rel=0.05)
     assert mdbc["mean_on"] == pytest.approx(measured, rel=0.2)
     for offset in ("1", "3"):
         assert mdbc[f"mean_fluid{offset}dp"] == pytest.approx(mdbc["mean_on"], rel=0.35)

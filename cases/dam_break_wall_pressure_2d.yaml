@@ -5,7 +5,7 @@
 # (parsph.gauges.on_walls), with any boundary layout.  mDBC walls (English et al. 2021) with
 # Wendland C2, delta-SPH and low artificial viscosity, the set DualSPHysics users take for loads.
 # dp = H/60: 7 200 fluid particles, to T = t sqrt(g/H) = 7 (1.73 s).
-name: dam_break_wall_2d
+name: dam_break_wall_pressure_2d
 dimension: 2
 particles: {dp: 0.01, hdx: 1.5}
 physics:
