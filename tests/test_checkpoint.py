@@ -29,8 +29,10 @@ CASE = ROOT / "cases" / "dam_break_2d.yaml"
 SETTINGS = ["particles.dp=0.005715", "time.end=0.06", "output.interval=0.005",
             "output.gauge_interval=0.001", "output.checkpoint_interval=0.02",
             "output.checkpoints_kept=3",
+            "geometry[0].body=tank",
             "gauges=[{type: front, name: front}, {type: pressure, name: p_wall, "
-            "position: [0.003, 0.01]}, {type: water_level, name: level, position: [0.03]}]"]
+            "position: [0.003, 0.01]}, {type: water_level, name: level, position: [0.03]}, "
+            "{type: force, name: load, body: tank}]"]
 
 
 def run(out, settings=SETTINGS, restart=None):

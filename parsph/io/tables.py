@@ -47,14 +47,15 @@ class GaugeWriter:
 
 
 def read_gauge(path: Path):
-    """(times, values) of a gauge CSV as lists of floats."""
+    """(times, values) of a gauge CSV as lists: of floats, or of tuples for a gauge of several
+    columns (a force gauge's)."""
     times, values = [], []
     with open(path) as f:
         next(f)
         for line in f:
-            t, v = line.split(",")
+            t, *v = line.split(",")
             times.append(float(t))
-            values.append(float(v))
+            values.append(float(v[0]) if len(v) == 1 else tuple(float(c) for c in v))
     return times, values
 
 

@@ -72,7 +72,7 @@ def test_restart_on_other_rank_count_matches_to_round_off(reference, tmp_path, r
 
 def test_gauges_on_one_and_two_ranks_agree(reference, tmp_path):
     serial(ARGS + ["-o", tmp_path])
-    for name in ("front", "p_wall", "level"):
+    for name in ("front", "p_wall", "level", "load"):
         t1, v1 = read_gauge(tmp_path / "gauges" / f"{name}.csv")
         t2, v2 = read_gauge(reference / "gauges" / f"{name}.csv")
         assert len(t1) == len(t2) > 50
