@@ -96,7 +96,7 @@ def test_outside_the_zone_the_pass_is_unchanged_bit_for_bit():
         np.testing.assert_array_equal(one, other)
     s = depth(x, middle, [hi[0], middle[1]])
     expected = without[0] - LAMBDA * s[:, None] ** POWER * v
-    expected[kind == BOUNDARY] = 0.0
+    expected[kind == BOUNDARY] = without[0][kind == BOUNDARY]   # walls: the fluid's force, undamped
     np.testing.assert_allclose(got[0], expected, rtol=1e-12, atol=1e-9)
     assert np.abs(got[0] - without[0])[~before].max() > 1.0
 

@@ -54,8 +54,7 @@ def brute_force(x, v, rho, m, p, cs, kind, gravity, kernel_name, momentum, conti
         big_p = big_p + big_pi
         phimax = np.where(pair & (udx < 0.0), np.abs(phi), 0.0).max(axis=1)
     terms = -(m[None, :] * big_p)[:, :, None] * grad
-    a = terms.sum(axis=1) + gravity
-    a[bnd] = 0.0
+    a = terms.sum(axis=1) + np.where(bnd[:, None], 0.0, gravity)   # walls: the fluid's force
     a_scale = np.linalg.norm(terms, axis=2).sum(axis=1) + np.linalg.norm(gravity)
     vol = m[None, :] / rho[None, :]
     if continuity == "eq75":
@@ -112,8 +111,11 @@ def test_pass_equals_brute_force(dim, shape, momentum, continuity, visc):
     for cell in (support, 1.3 * support):
         got = run_pass(fp, x, v, rho, m, p, cs, kind, gravity, cell)
         assert_matches(got, ref)
-        assert np.all(got[0][kind == 1] == 0.0)      # boundary particles do not accelerate
-        assert np.all(got[1][kind == 1] != 0.0)      # ... but their density evolves
+        walls = kind == 1                            # a wall's a is the fluid's force on it:
+        pull = m[:, None] * (got[0] - np.where(walls[:, None], 0.0, gravity))
+        assert np.abs(pull.sum(axis=0)).max() < 1e-9 * np.abs(pull).sum()   # momentum kept
+        assert np.abs(got[0][walls]).max() > 0.0
+        assert np.all(got[1][walls] != 0.0)          # ... and their density evolves
 
 
 @pytest.mark.parametrize("dim", [2, 3])

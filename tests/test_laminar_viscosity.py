@@ -116,11 +116,11 @@ def test_cloud_equals_all_pairs_sum(dim, shape):
     for i in range(n):
         for j in range(n):
             r = np.linalg.norm(x[i] - x[j])
-            if i != j and r < K.support * H and not (kind[i] and kind[j]) and not kind[i]:
+            if i != j and r < K.support * H and not (kind[i] and kind[j]):
                 expected[i] += eq122(i, j, x, v, rho, m, dim)
     got = accelerations((MOMENTUM, LAMINAR), x, v, rho, m, kind=kind)
     scale = np.abs(expected).max()
-    assert scale > 0.0 and np.all(got[kind == 1] == 0.0)
+    assert scale > 0.0 and np.abs(got[kind == 1]).max() > 0.0    # walls: the fluid's force
     np.testing.assert_allclose(got, expected, rtol=0.0, atol=1e-12 * scale)
     fluid = accelerations((MOMENTUM, LAMINAR), x, v, rho, m)
     total = (m[:, None] * fluid).sum(axis=0)

@@ -128,8 +128,7 @@ def brute_force(x, v, rho, m, kind):
     iso = 2 / 3 * (nu_t * np.trace(s, axis1=1, axis2=2) + CI * DP ** 2 * norm ** 2)
     tau = (2 * nu_t[:, None, None] * s - iso[:, None, None] * np.eye(2)) / rho[:, None, None]
     tau[kind == BOUNDARY] = 0.0
-    a = np.einsum("j,ijab,ijb->ia", m, tau[:, None] + tau[None, :], grad)
-    a[kind == BOUNDARY] = 0.0
+    a = np.einsum("j,ijab,ijb->ia", m, tau[:, None] + tau[None, :], grad)   # walls: the fluid's
     packed = np.zeros((n, 6))
     packed[:, 0], packed[:, 1], packed[:, 3] = tau[:, 0, 0], tau[:, 1, 1], tau[:, 0, 1]
     packed[:, 2] = np.where(kind == BOUNDARY, 0.0, -iso / rho)     # zz: only the isotropic part
