@@ -7,7 +7,8 @@ from __future__ import annotations
 from ..motion.formula import Formula, FormulaError
 
 _SOURCE = {"translation": "displacement", "rotation": "angle"}
-_WAVES_NEED = {"regular": ("height", "period"), "irregular": ("hs", "tp"), "file": ("file",)}
+_WAVES_NEED = {"regular": ("height", "period"), "irregular": ("hs", "tp"), "solitary": ("height",),
+               "file": ("file",)}
 
 
 def _body_names(case: dict) -> set:
@@ -81,11 +82,14 @@ def _check_wavemaker(motion: dict, here: str, error) -> None:
     missing = [k for k in _WAVES_NEED[motion["waves"]] if motion.get(k) is None]
     if missing:
         raise error(f"{here}: waves = {motion['waves']} needs {' and '.join(missing)}")
+    if motion["waves"] == "solitary" and motion["paddle"] != "piston":
+        raise error(f"{here}: waves = solitary needs a piston (Goring's generation; paddle = "
+                    f"{motion['paddle']})")
     if motion["paddle"] == "flap" and motion.get("hinge") is None:
         raise error(f"{here}: a flap needs its hinge point (hinge: [x, z], the bed under the "
                     f"paddle for a flap hinged at the bed)")
     if motion["absorption"] == "active" and (motion["paddle"] != "piston" or
-                                             motion["waves"] == "file"):
+                                             motion["waves"] in ("file", "solitary")):
         raise error(f"{here}.absorption = active: needs a piston making regular or irregular "
                     f"waves, whose elevation at the paddle is known (paddle = "
                     f"{motion['paddle']}, waves = {motion['waves']})")

@@ -161,9 +161,10 @@ MOTION_ITEM = {
         "hinge": Key("vector", None, nullable=True, unit="m", **_COORD,
                      doc="flap: the hinge point (its height above the bed enters Biesel's "
                          "transfer function; a fixed wall is assumed below it)"),
-        "waves": Key("choice", "regular", choices=("regular", "irregular", "file"),
+        "waves": Key("choice", "regular", choices=("regular", "irregular", "solitary", "file"),
                      doc="regular: height and period, stroke by Biesel's transfer function; "
-                         "irregular: a spectrum (hs, tp, gamma, seed); file: the paddle's stroke "
+                         "irregular: a spectrum (hs, tp, gamma, seed); solitary: one solitary "
+                         "wave of `height` by Goring's piston motion; file: the paddle's stroke "
                          "at the still-water level from `file`, as it is"),
         "height": Key("float", None, nullable=True, unit="m", minimum=0.0, exclusive_minimum=True,
                       maximum=LENGTH_MAX, doc="regular: wave height H"),

@@ -14,6 +14,7 @@ from .absorption import ActiveAbsorption
 from .formula import Formula
 from .kinematics import RigidMotion
 from .series import Series
+from .solitary import solitary_description, solitary_stroke
 from .wavemaker import FlapAngle, irregular_stroke, regular_stroke
 
 
@@ -75,6 +76,8 @@ def _wavemaker(item, dim, direction, depth, bed, g, source) -> RigidMotion:
     if item["waves"] == "regular":
         stroke = regular_stroke(item["height"], item["period"], depth, g, item["paddle"],
                                 hinge_fraction, item["ramp"], item["order"])
+    elif item["waves"] == "solitary":
+        stroke = solitary_stroke(item["height"], depth, g)
     elif item["waves"] == "irregular":
         stroke = irregular_stroke(item["spectrum"], item["hs"], item["tp"], item["gamma"],
                                   item["seed"], item["components"], depth, g, item["paddle"],
@@ -109,6 +112,8 @@ def describe(item: dict, depth: float, g: float) -> str:
     if item["type"] != "wavemaker":
         source = item.get("displacement") or item.get("angle")
         return f"{item['type']} by " + (f"'{source}'" if source else f"file {item['file']}")
+    if item["waves"] == "solitary":
+        return solitary_description(item["height"], item["depth"] or depth, g)
     if item["waves"] != "regular":
         return f"{item['paddle']} wavemaker, {item['waves']} waves" + (
             f" (Hs {item['hs']:g} m, Tp {item['tp']:g} s)" if item["waves"] == "irregular" else "")
