@@ -3,7 +3,7 @@
 # 0.207 m over 2.7 s.  Water-level gauges 10 d and 15 d in front of the paddle's face (x = 0.03 m)
 # measure its height and, from the crest's travel time between them, its speed:
 # `python tools/solitary_wave.py` compares both with theory.  mDBC walls; dp = 0.01 m (H/dp = 4):
-# about 8 000 particles for 3.6 s.
+# about 8 000 particles for 4 s.
 name: solitary_flume_2d
 dimension: 2
 particles: {dp: 0.01, hdx: 1.5}
@@ -13,7 +13,7 @@ physics:
   viscosity: {type: artificial, alpha: 0.01}
   density_diffusion: {type: fourtakas, delta: 0.1}
   boundary: {layout: mdbc}
-time: {end: 3.6, integrator: symplectic}
+time: {end: 4.0, integrator: symplectic}
 output: {interval: 0.2, gauge_interval: 0.005}
 geometry:
   - {type: tank, min: [-0.1, 0.0], max: [4.0, 0.4]}

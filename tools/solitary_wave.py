@@ -2,7 +2,7 @@
 
     python tools/solitary_wave.py [--dp 0.01] [--set KEY=VALUE ...] [--run RUN_DIR] [--png F]
 
-Runs the case (or reads ``--run``'s gauges) and prints, at each water-level gauge, the crest
+Runs the case (into ``--run`` if given; a finished run there is read, not rerun) and prints, at each water-level gauge, the crest
 height against H, the speed from the crest's travel time between consecutive gauges against
 c = sqrt(g (d + H)), and the RMS gap of eta(t) to H sech^2(kappa c (t - t_crest)) over the
 wave's passage (|t - t_crest| < 2 / (kappa c)) as a share of H.
@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 import parsph  # noqa: E402
 from parsph.motion.solitary import celerity, kappa  # noqa: E402
-from parsph.setup import fluid_depth  # noqa: E402
+from parsph.setup import fluid_depth, gravity_vector  # noqa: E402
 from parsph.validation import read_columns  # noqa: E402
 
 CASE = ROOT / "cases" / "solitary_flume_2d.yaml"
@@ -32,7 +32,7 @@ def measure(case, run_dir: Path) -> list[dict]:
     """Per gauge: x, crest height and time, profile RMS gap; and the speed to the next gauge."""
     motion = case.motions[0]
     depth, height = fluid_depth(case), motion["height"]
-    g = float(-case.physics.gravity[-1])
+    g = float(np.linalg.norm(gravity_vector(case)))
     k, c = kappa(height, depth), celerity(height, depth, g)
     rows = []
     for gauge in case.gauges:
@@ -53,13 +53,13 @@ def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dp", type=float, default=None)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    ap.add_argument("--run", default=None, help="a finished run folder of the case")
+    ap.add_argument("--run", default=None, help="run folder (kept; read if finished)")
     args = ap.parse_args(argv)
     sets = ([f"particles.dp={args.dp}"] if args.dp else []) + args.set
     case = parsph.load_case(CASE, sets)
     with tempfile.TemporaryDirectory() as tmp:
         run_dir = Path(args.run or tmp)
-        if args.run is None:
+        if not (run_dir / "summary.json").exists():
             summary = parsph.Simulation(case, output=run_dir, quiet=True).run()
             print(f"# dp = {case.particles.dp} m, {summary['n_fluid']} fluid particles, "
                   f"{summary['n_steps']} steps, {summary['loop_seconds']:.0f} s")
