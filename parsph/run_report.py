@@ -9,7 +9,7 @@ from .particles import BOUNDARY, FLUID
 
 TIMERS = ("neighbours", "halo", "migration", "forces", "integration", "io")
 COUNTERS = ("all", "density", "forces", "rebuilds", "migrated", "rebalances", "checkpoints",
-            "mdbc_shepard", "mls_fallbacks")
+            "mdbc_dry", "mls_fallbacks")
 LOG_EVERY = 5.0      # seconds between progress lines
 
 
@@ -99,7 +99,7 @@ class RunReport:
                 "rebuilds": c["rebuilds"], "migrated": comm.allreduce(c["migrated"]),
                 "rebalances": c["rebalances"], "checkpoints": c["checkpoints"],
                 # mDBC ghosts and MLS or wall gauge points whose moment matrix was near-singular
-                "mdbc_shepard_rows": comm.allreduce(c["mdbc_shepard"]),
+                "mdbc_dry_ghosts": comm.allreduce(c["mdbc_dry"]),
                 "gauge_fallbacks": comm.allreduce(c["mls_fallbacks"]),
                 "time_split_seconds": split,
                 "forces_seconds_per_rank": comm.allgather(t["forces"]),

@@ -256,7 +256,7 @@ class Simulation(Measuring):
                               self.const.rho0)
         self.halo.update(ps, ("rho",) if self.case.physics.boundary.slip == "wall" else
                          ("rho", "v"))
-        self.report.count("mdbc_shepard", fallbacks)
+        self.report.count("mdbc_dry", fallbacks)
 
     def refresh_walls(self) -> None:
         """mDBC between steps, for output: the walls' density where the fluid is now (in the

@@ -12,9 +12,11 @@ mirrored into the fluid, where the first-order corrected SPH sum over the fluid
     rho_b = rho_g + (x_b - x_g) . grad rho_g        (linear extrapolation back to the wall),
 
 floored at rho0 as the integrators floor a dynamic wall's density (a wall never pulls fluid
-in).  Where the ghost's moment matrix is near-singular (a ghost at the free surface or in a
-corner with few fluid particles) the Shepard value rho_g is used as it is; with no fluid
-within reach rho_b = rho0.  So the wall's pressure is the fluid's, continued through the
+in).  Where the ghost's moment matrix is near-singular (scaled determinant below 0.01: a ghost
+above the free surface, or among a few drops) the wall counts as dry there, rho_b = rho0, as
+with no fluid within reach: the Shepard value, the fluid's density carried out of the water,
+pushed the surface particle at a side wall off it (1.8% of sqrt(gH) after 60 steps in a tank
+10 dp deep, against 0.9% dry).  So the wall's pressure is the fluid's, continued through the
 wall, and a fluid particle meets no density jump at the wall (DBC's boundary density lags the
 fluid's and holds fluid about 1.5 dp away from it).
 
@@ -48,7 +50,7 @@ def build_mdbc(dim: int, kernel_name: str, h: float, slip: str, bodies: bool):
     ``wall``) of the active boundary rows from the fluid rows of both blocks (cells at least
     the support wide, the ghosts within reach of the halo).  With ``bodies``, ``body[i] >= 0``
     marks a row of a moving body, whose velocity v_i (just placed) is the wall's; other walls
-    are at rest.  Returns the number of rows that took the Shepard value."""
+    are at rest.  Returns the number of rows whose ghost saw fluid but too little (dry)."""
     kernel = get_kernel(kernel_name)
     shape_fn, dshape_fn = kernel.shape, kernel.dshape
     w_scale = kernel.sigma(dim) / h ** dim
