@@ -18,6 +18,10 @@ Shepard's or MLS's value there depends on how far from the wall the point is by 
 during a dam-break run-up; the boundary particles are not used, as DBC's carry no pressure
 of the fluid's.
 
+``runup``: the highest elevation reached by the water on a ``slope`` item: of the fluid
+particles at most ``band`` above the bed (1.5 dp by default, so a splash does not count), within
+the slope's extent, the highest (as ``front``, each rank sends its highest).
+
 ``force``: the force and moment the fluid exerts on a named body of boundary particles (the
 sum over its particles of m_b a_b, a_b being the pass's pair sum on b: the pressure and
 viscous terms of eqs. 79/84 from every fluid neighbour, so exactly the momentum the fluid loses
@@ -61,6 +65,19 @@ def on_walls(gauges: list, geometry: list, dp: float, layers: int, moving: set) 
         if found is not None:
             gauge = dict(gauge, surface=found[0], normal=found[1], wall_item=found[2],
                          at=found[0] + 0.5 * dp * found[1])
+        placed.append(gauge)
+    return placed
+
+
+def on_slopes(gauges: list, geometry: list, dp: float) -> list:
+    """The case's gauges, each runup gauge given its slope's frame and its band."""
+    from .geometry import _slope_frame
+    placed = []
+    for gauge in gauges:
+        if gauge["type"] == "runup":
+            origin, tangent, normal, length, _ = _slope_frame(geometry[gauge["slope"]])
+            gauge = dict(gauge, origin=origin, tangent=tangent, normal=normal, length=length,
+                         band=gauge.get("band") or 1.5 * dp)
         placed.append(gauge)
     return placed
 
@@ -133,6 +150,14 @@ def nearby(gauge: dict, own, p: np.ndarray, reach: float) -> dict:
         pick = np.zeros(len(x), bool)
         if fluid.any():
             pick[np.flatnonzero(fluid)[np.argmax(x[fluid, gauge["axis"]])]] = True
+    elif gauge["type"] == "runup":
+        rel = x - gauge["origin"]
+        along = rel @ gauge["tangent"]
+        wet = fluid & (rel @ gauge["normal"] <= gauge["band"]) & (along >= 0.0) & \
+            (along <= gauge["length"])
+        pick = np.zeros(len(x), bool)
+        if wet.any():
+            pick[np.flatnonzero(wet)[np.argmax(x[wet, -1])]] = True
     elif gauge["type"] == "water_level":
         horizontal = np.asarray(gauge["position"], float)
         pick = fluid & np.all(np.abs(x[:, :-1] - horizontal) < reach, axis=1)
@@ -156,6 +181,8 @@ def evaluate(gauge: dict, near: dict, kernel, h: float, dim: int, bottom: float,
     ``counts`` gains the points where an MLS or a wall gauge's sum fell back to Shepard."""
     if gauge["type"] == "front":
         return float(near["x"][:, gauge["axis"]].max()) if len(near["id"]) else -np.inf
+    if gauge["type"] == "runup":
+        return float(near["x"][:, -1].max()) if len(near["id"]) else float("nan")
     vol = near["m"] / near["rho"]
     if gauge["type"] == "water_level":
         if not len(near["id"]):

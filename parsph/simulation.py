@@ -100,6 +100,7 @@ class Simulation(Measuring):
             if self.bodies is not None else []
         self.gauges = gauges.on_walls(case.gauges, case.geometry, c.dp, phys.boundary.layers,
                                       moving_items(case))
+        self.gauges = gauges.on_slopes(self.gauges, case.geometry, c.dp)
         if "gauge_body" in ps.fields:       # force gauges: their centres from every particle
             self.gauges = gauges.with_centres(self.gauges, ps.x, ps.gauge_body)
         self.slabs = self._initial_slabs(ps)

@@ -17,12 +17,19 @@ def _body_names(case: dict) -> set:
 
 def check_force_gauges(case: dict, error) -> None:
     """Raise ``error(message)`` for the first force gauge whose body does not exist or is made
-    of Monaghan-Kos wall particles (massless: no force on them to sum)."""
+    of Monaghan-Kos wall particles (massless: no force on them to sum), or runup gauge whose
+    ``slope`` is not a slope item."""
     bodies = _body_names(case)
     for i, gauge in enumerate(case["gauges"]):
+        here = f"gauges[{i}]"
+        if gauge["type"] == "runup":
+            k, items = gauge["slope"], case["geometry"]
+            if k >= len(items) or items[k]["type"] != "slope":
+                slopes = [j for j, item in enumerate(items) if item["type"] == "slope"]
+                raise error(f"{here}.slope = {k}: geometry[{k}] is not a slope item (slopes: "
+                            f"{slopes or 'none'})")
         if gauge["type"] != "force":
             continue
-        here = f"gauges[{i}]"
         if gauge["body"] not in bodies:
             have = ", ".join(sorted(bodies)) or "none (give a tank or wall item a `body` name)"
             raise error(f"{here}.body = '{gauge['body']}': no geometry item has this body "

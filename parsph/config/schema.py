@@ -111,6 +111,14 @@ GAUGE_ITEM = {
                       doc="interpolation in the fluid: SPH with Shepard normalisation, linear MLS "
                           "(falling back to lower degrees where ill-conditioned), or Wendland RBF"),
     },
+    "runup": {
+        "name": Key("str", doc="gauge name"),
+        "slope": Key("int", minimum=0, doc="index in `geometry` of the slope item the water runs up"),
+        "band": Key("float", None, nullable=True, unit="m", minimum=0.0, exclusive_minimum=True,
+                    maximum=LENGTH_MAX,
+                    doc="fluid particles at most this far above the bed count as on it; default "
+                        "1.5 dp (splashes higher up do not)"),
+    },
     "force": {
         "name": Key("str", doc="gauge name; NAME.csv holds the force's components and the moment"),
         "body": Key("str", doc="the body loaded: the `body` name of tank/wall items of `geometry`"),
@@ -342,7 +350,8 @@ SCHEMA: dict = {
                       doc="front_arrival: the length a of Z = x/a and T = t sqrt(2g/a)"),
     },
     "geometry": Key("list", doc="geometry primitives, each {type: fluid_box|tank|wall|slope, ...}", item=GEOMETRY_ITEM),
-    "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure|force, name: ...}",
+    "gauges": Key("list", [], doc="gauges, each {type: front|water_level|pressure|runup|force, "
+                                  "name: ...}",
                   item=GAUGE_ITEM),
     "motions": Key("list", [], doc="prescribed motions of bodies, each {type: translation|rotation|"
                                    "wavemaker, body: NAME, ...}", item=MOTION_ITEM),
