@@ -93,22 +93,14 @@ def force_bodies(gauges: list) -> list:
     return sorted({g["body"] for g in gauges if g["type"] == "force"})
 
 
-def load_labels(gauges: list, geometry: list, item_of: np.ndarray, kind: np.ndarray):
-    """Per particle: the index in `force_bodies` of its body, else -1 (fluid, other items)."""
-    names = force_bodies(gauges)
-    per_item = np.array([names.index(item["body"]) if item.get("body") in names else -1
-                         for item in geometry], np.int64)
-    labels = per_item[item_of] if len(item_of) else np.zeros(0, np.int64)
-    return np.where(kind == FLUID, -1, labels)
-
-
 def with_centres(gauges: list, x: np.ndarray, labels: np.ndarray) -> list:
     """Force gauges given their body's ``label`` and their ``centre`` (default: the body's
     particles' centroid at t = 0; call with every particle)."""
+    names = force_bodies(gauges)
     placed = []
     for gauge in gauges:
         if gauge["type"] == "force":
-            label = force_bodies(gauges).index(gauge["body"])
+            label = names.index(gauge["body"])
             centre = gauge.get("centre")
             centre = np.asarray(centre, float) if centre is not None else \
                 x[labels == label].mean(axis=0)
@@ -120,15 +112,11 @@ def with_centres(gauges: list, x: np.ndarray, labels: np.ndarray) -> list:
 def body_load(gauge: dict, own) -> np.ndarray:
     """This rank's part of a force gauge: [F (3), M (3)] summed over its rows of the body."""
     rows = own.gauge_body == gauge["label"]
-    force = own.m[rows, None] * own.a[rows]
-    arm = own.x[rows] - gauge["centre"]
-    padded = np.zeros((len(force), 2, 3))
-    padded[:, 0, :force.shape[1]] = force
-    padded[:, 1, :force.shape[1]] = arm
-    total = np.zeros(6)
-    total[:3] = padded[:, 0].sum(axis=0)
-    total[3:] = np.cross(padded[:, 1], padded[:, 0]).sum(axis=0)
-    return total
+    dim = own.x.shape[1]
+    force, arm = np.zeros((rows.sum(), 3)), np.zeros((rows.sum(), 3))   # 2D padded to 3D
+    force[:, :dim] = own.m[rows, None] * own.a[rows]
+    arm[:, :dim] = own.x[rows] - gauge["centre"]
+    return np.concatenate([force.sum(axis=0), np.cross(arm, force).sum(axis=0)])
 
 
 def force_value(total: np.ndarray, dim: int) -> tuple:

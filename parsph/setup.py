@@ -213,8 +213,9 @@ def build_particles(case) -> tuple[ParticleSet, Constants]:
         ps.add("wall_normal", wall_normal)
         ps.add("wall_distance", distance)
     if any(g["type"] == "force" for g in case.gauges):     # the bodies force gauges sum over
-        from .gauges import load_labels
-        ps.add("gauge_body", load_labels(case.gauges, case.geometry, item_of, kind))
+        from .gauges import force_bodies
+        from .motion.case import body_index
+        ps.add("gauge_body", body_index(case.geometry, item_of, force_bodies(case.gauges)))
     if motions:     # what `parsph.motion.kinematics.Bodies.place` reads
         from .motion.case import body_labels
         ps.add("body", body_labels(case, item_of))

@@ -32,7 +32,7 @@ _Loader.add_implicit_resolver(
 def _yaml(text: str):
     return yaml.load(text, Loader=_Loader)
 
-from .motions import check_force_gauges, check_motions
+from .motions import check_gauge_targets, check_motions
 from .reference import check_reference
 from .schema import REQUIRED, SCHEMA, Key
 from .text import show as _show
@@ -270,7 +270,7 @@ def _cross_check(case: dict):
                         f"0 < low < 1 < high (fractions of rho0)")
     check_reference(case, CaseError)
     check_motions(case, CaseError)
-    check_force_gauges(case, CaseError)
+    check_gauge_targets(case, CaseError)
     seen = {}
     for i, gauge in enumerate(case["gauges"]):
         here, name = f"gauges[{i}]", gauge["name"]

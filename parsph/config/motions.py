@@ -15,10 +15,10 @@ def _body_names(case: dict) -> set:
     return {item.get("body") for item in case["geometry"]} - {None}
 
 
-def check_force_gauges(case: dict, error) -> None:
-    """Raise ``error(message)`` for the first force gauge whose body does not exist or is made
-    of Monaghan-Kos wall particles (massless: no force on them to sum), or runup gauge whose
-    ``slope`` is not a slope item."""
+def check_gauge_targets(case: dict, error) -> None:
+    """Raise ``error(message)`` for the first gauge whose geometry is not there: a force gauge's
+    body missing or made of Monaghan-Kos wall particles (massless: no force on them to sum), a
+    runup gauge's ``slope`` not a slope item."""
     bodies = _body_names(case)
     for i, gauge in enumerate(case["gauges"]):
         here = f"gauges[{i}]"

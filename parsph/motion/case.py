@@ -18,20 +18,23 @@ from .solitary import solitary_description, solitary_stroke
 from .wavemaker import FlapAngle, irregular_stroke, regular_stroke
 
 
+def body_index(geometry: list, item_of: np.ndarray, names: list) -> np.ndarray:
+    """Per particle: the index in ``names`` of its geometry item's ``body``, else -1 (``item_of``:
+    each particle's item)."""
+    per_item = np.array([names.index(item["body"]) if item.get("body") in names else -1
+                         for item in geometry], np.int64)
+    return per_item[item_of] if len(item_of) else np.zeros(0, np.int64)
+
+
 def body_labels(case, item_of: np.ndarray) -> np.ndarray:
     """Per particle: the index in ``case.motions`` of the motion moving its body, else -1."""
-    per_item = _item_motions(case)
-    return per_item[item_of] if len(item_of) else np.zeros(0, np.int64)
+    return body_index(case.geometry, item_of, [m["body"] for m in case.motions])
 
 
 def moving_items(case) -> set:
     """Indices in ``case.geometry`` of the items that a motion moves."""
-    return set(np.flatnonzero(_item_motions(case) >= 0).tolist())
-
-
-def _item_motions(case) -> np.ndarray:
-    moving = {m["body"]: k for k, m in enumerate(case.motions)}
-    return np.array([moving.get(item.get("body"), -1) for item in case.geometry], np.int64)
+    moved = {m["body"] for m in case.motions}
+    return {k for k, item in enumerate(case.geometry) if item.get("body") in moved}
 
 
 def build(case, depth: float, bed: float, g: float, read_series) -> list[RigidMotion]:
