@@ -10,6 +10,12 @@ the tolerances), with the particles migrating.
   show above round-off too.
 - Monaghan & Kos's repulsive walls: the wall particles' normals travel with their ghost copies
   and with migration, so a fluid particle next to a slab edge feels the same walls.
+
+The falling column crosses a horizontal slab edge (`parallel.axis=1`), balanced by particle
+cost once and then left alone (`parallel.imbalance=1e9`), and particles migrate at every step
+(`neighbours.skin=0`: a re-sort, so a migration, each step): 20 in the first 400 steps,
+measured.  With the defaults no rebuild fell in those steps and only a rebalance, which depends
+on measured times, moved particles, so one CI run saw none.
 """
 import numpy as np
 import pytest
@@ -34,7 +40,8 @@ EFFECTS = {
 def test_two_ranks_reproduce_serial(tmp_path, name):
     steps, sets = EFFECTS[name]
     case = [ROOT / "cases" / "dam_break_2d.yaml", "-q"] + [a for s in [
-        "particles.dp=0.0028575", f"time.max_steps={steps}", "output.interval=1", *sets]
+        "particles.dp=0.0028575", f"time.max_steps={steps}", "output.interval=1",
+        "neighbours.skin=0", "parallel.axis=1", "parallel.imbalance=1e9", *sets]
         for a in ("--set", s)]
     serial(["-m", "parsph", *case, "-o", tmp_path / "one"])
     mpirun(2, ["-m", "parsph", *case, "-o", tmp_path / "two"])
